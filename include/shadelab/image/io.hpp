@@ -1,0 +1,32 @@
+// shadelab/image/io.hpp — reading and writing image files.
+//
+// The format follows the file's extension: .png (8-bit, RGBA when the image has alpha), .ppm (binary
+// P6, 8-bit), .pfm (32-bit float RGB, so tests read exact radiance), .exr (half float RGB(A)).
+// Writing never leaves a half-written file: the bytes go to a temporary file beside the target,
+// which is renamed over it only when complete. Failures throw InputError with the path.
+#pragma once
+
+#include <string>
+
+#include "shadelab/image/encode.hpp"
+#include "shadelab/image/image.hpp"
+
+namespace shadelab {
+
+enum class ImageFormat { png, ppm, pfm, exr };
+
+// The format of a path by its extension (case-insensitive); throws InputError for anything else.
+ImageFormat image_format_for(const std::string& path);
+
+// Encodes `linear` (exposure, then sRGB or linear as `settings` says) and writes it atomically.
+// Float formats (.pfm, .exr) keep values above 1; 8-bit formats clamp.
+void write_image(const std::string& path, const Image& linear, const EncodeSettings& settings = {});
+
+// Reads a .png/.jpg (8- or 16-bit, values as stored, divided to [0,1], no transfer curve undone),
+// .ppm, or .pfm file. Throws InputError on failure.
+Image read_image(const std::string& path);
+
+// Writes `bytes` to `path` atomically (temporary file + rename). Throws InputError on failure.
+void write_file_atomically(const std::string& path, const std::string& bytes);
+
+}  // namespace shadelab

@@ -1,0 +1,16 @@
+// shadelab/render/render.hpp — render(scene, settings) -> linear Image; orchestration only.
+#pragma once
+
+#include "shadelab/image/image.hpp"
+#include "shadelab/scene/scene.hpp"
+
+namespace shadelab {
+
+// Checks the settings (image size, finite values) and runs the chosen back end. Throws InputError
+// for settings a user got wrong.
+Image render(const Scene& scene, const RenderSettings& settings);
+
+// Throws InputError when `settings` cannot be rendered (size out of range, a NaN, ...).
+void validate_settings(const RenderSettings& settings);
+
+}  // namespace shadelab

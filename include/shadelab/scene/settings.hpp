@@ -1,0 +1,49 @@
+// shadelab/scene/settings.hpp — how to render: a scene file's "settings", overridden by the CLI.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "shadelab/core/math.hpp"
+#include "shadelab/image/encode.hpp"
+
+namespace shadelab {
+
+enum class LightingModel { lambert, phong, blinn_phong, gl };
+enum class ShadingModel { flat, gouraud, phong };
+enum class Backend { raster, ray, path };
+enum class CullMode { none, back };
+
+struct RenderSettings {
+  int width = 800;
+  int height = 600;
+  LightingModel lighting = LightingModel::blinn_phong;
+  ShadingModel shading = ShadingModel::phong;
+  Backend backend = Backend::raster;
+  Vec3 ambient{0.2f};        // global ambient light, GL_LIGHT_MODEL_AMBIENT
+  Vec3 background{0.0f};
+  bool local_viewer = false; // GL_LIGHT_MODEL_LOCAL_VIEWER (GL's default); only the gl model reads it
+  bool two_sided = false;    // GL_LIGHT_MODEL_TWO_SIDE
+  CullMode cull = CullMode::none;
+  float exposure = 0.0f;
+  OutputEncoding output = OutputEncoding::srgb;
+  int threads = 0;           // 0 = all cores
+};
+
+// The largest image side a render accepts (absurd sizes are refused, not attempted).
+inline constexpr int kMaxImageSide = 16384;
+
+// Names as written in scene files and on the command line ("blinn-phong", "gouraud", ...).
+std::string_view to_string(LightingModel m);
+std::string_view to_string(ShadingModel m);
+std::string_view to_string(Backend b);
+std::string_view to_string(CullMode c);
+std::string_view to_string(OutputEncoding e);
+std::optional<LightingModel> parse_lighting_model(std::string_view s);
+std::optional<ShadingModel> parse_shading_model(std::string_view s);
+std::optional<Backend> parse_backend(std::string_view s);
+std::optional<CullMode> parse_cull_mode(std::string_view s);
+std::optional<OutputEncoding> parse_output_encoding(std::string_view s);
+
+}  // namespace shadelab

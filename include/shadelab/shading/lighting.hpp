@@ -1,0 +1,122 @@
+// shadelab/shading/lighting.hpp — the lighting models: one implementation, called by every renderer.
+//
+// Flat, Gouraud and Phong shading, and every ray hit, differ only in *where* shade() is called.
+// Each term is a small pure function under its formula. Lighting happens in world space (the view
+// transform is rigid, so every dot product equals its eye-space value).
+//
+// Every scene light is first brought to one form, ShadingLight, which is glLight's parameter set:
+//   point  Φ: positional, diffuse = specular = Φ·color/4π (the radiant intensity I), attenuation 1/d²
+//   spot   Φ: as point, with the cone (cutoff, exponent)
+//   directional E: w = 0, diffuse = specular = E·color
+//   gl: as given.
+// The models then read the same numbers:
+//   lambert      L = Le + ρa·A + Σ att·spot·(ρa·a_l + (ρd/π)·max(N·L,0)·d_l)
+//   phong        lambert + Σ att·spot·f·ρs·max(R·V,0)^n·s_l           (Phong 1975)
+//   blinn-phong  lambert + Σ att·spot·f·ρs·max(N·H,0)^n·s_l           (Blinn 1977)
+//   gl           Le + ρa·A + Σ att·spot·(ρa·a_l + max(N·L,0)·ρd·d_l + f·max(N·H,0)^n·ρs·s_l),
+//                clamped to [0,1]                                      (OpenGL 2.1 §2.14.1)
+// with f = 1 where N·L > 0 and 0 elsewhere. For a point light att·d_l = Φ/(4πd²), so lambert is the
+// lecture's L = (ρd/π) cosθ Φ/(4πd²).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "shadelab/core/math.hpp"
+#include "shadelab/scene/light.hpp"
+#include "shadelab/scene/material.hpp"
+#include "shadelab/scene/scene.hpp"
+#include "shadelab/scene/settings.hpp"
+
+namespace shadelab {
+
+// glLight's parameters, in world space, ready for shading.
+struct ShadingLight {
+  Vec4 position{0.0f, 0.0f, 1.0f, 0.0f};  // w = 0: direction toward the light (unit); w = 1: a point
+  Vec3 ambient{0.0f};
+  Vec3 diffuse{0.0f};
+  Vec3 specular{0.0f};
+  Vec3 attenuation{1.0f, 0.0f, 0.0f};  // kc, kl, kq
+  Vec3 spot_direction{0.0f, 0.0f, -1.0f};  // unit
+  float spot_exponent = 0.0f;
+  float spot_cos_cutoff = -1.0f;  // cos(cutoff); -1 = no cone (cutoff 180)
+};
+
+// The enabled lights of a scene in ShadingLight form (disabled lights are left out).
+std::vector<ShadingLight> prepare_lights(std::span<const Light> lights);
+ShadingLight to_shading_light(const Light& light);
+
+// Everything shade() needs that is the same for every point of a render.
+struct ShadingContext {
+  LightingModel model = LightingModel::blinn_phong;
+  std::span<const ShadingLight> lights;
+  Vec3 global_ambient{0.2f};
+  Vec3 eye{0.0f};            // the camera position, world space
+  Vec3 infinite_view{0.0f, 0.0f, 1.0f};  // eye-space +Z in world space: normalize(eye − target)
+  bool local_viewer = false; // read by the gl model only; the others always use the true view vector
+  bool two_sided = false;
+};
+
+ShadingContext make_shading_context(const Scene& scene, const RenderSettings& settings,
+                                    std::span<const ShadingLight> lights);
+
+// A point to be lit, in world space.
+struct SurfacePoint {
+  Vec3 position{0.0f};
+  Vec3 normal{0.0f, 1.0f, 0.0f};  // unit shading normal, as the geometry gives it (not yet flipped)
+  bool front_facing = true;
+};
+
+// ---- the terms, each under its formula -------------------------------------------------------
+
+// Lambert's cosine law: max(N·L, 0).
+inline float lambert_cosine(Vec3 n, Vec3 l) { return glm::max(glm::dot(n, l), 0.0f); }
+
+// Phong's specular term: max(R·V, 0)^n with R = 2(N·L)N − L, the mirror image of L about N.
+inline float phong_specular(Vec3 n, Vec3 l, Vec3 v, float shininess) {
+  const Vec3 r = 2.0f * glm::dot(n, l) * n - l;
+  return std::pow(glm::max(glm::dot(r, v), 0.0f), shininess);
+}
+
+// Blinn's specular term: max(N·H, 0)^n with the half vector H = normalize(L + V).
+inline Vec3 half_vector(Vec3 l, Vec3 v) {
+  const Vec3 h = l + v;
+  const float len = glm::length(h);
+  return len > 0.0f ? h / len : Vec3(0.0f);
+}
+inline float blinn_phong_specular(Vec3 n, Vec3 h, float shininess) {
+  return std::pow(glm::max(glm::dot(n, h), 0.0f), shininess);
+}
+
+// Distance attenuation: 1 / (kc + kl·d + kq·d²).
+inline float attenuation(Vec3 k, float d) {
+  const float denom = k.x + k.y * d + k.z * d * d;
+  return denom > 0.0f ? 1.0f / denom : 0.0f;
+}
+
+// Spot factor: (−L·ŝ)^exponent inside the cone −L·ŝ ≥ cos(cutoff), 0 outside; 1 with no cone.
+inline float spot_factor(const ShadingLight& light, Vec3 to_light) {
+  if (light.spot_cos_cutoff <= -1.0f) return 1.0f;
+  const float cos_alpha = glm::dot(-to_light, light.spot_direction);
+  if (cos_alpha < light.spot_cos_cutoff) return 0.0f;
+  return std::pow(glm::max(cos_alpha, 0.0f), light.spot_exponent);
+}
+
+// The direction toward the light (unit) and att·spot at point p.
+struct LightIncidence {
+  Vec3 to_light{0.0f};
+  float distance = 0.0f;  // infinity for directional lights
+  float scale = 0.0f;     // att·spot
+};
+LightIncidence light_incidence(const ShadingLight& light, Vec3 p);
+
+// ---- the one shading function -----------------------------------------------------------------
+
+// The radiance (lambert, phong, blinn-phong) or the OpenGL colour (gl) leaving `point` toward the
+// eye. Back faces with two_sided use the flipped normal and the `back` side of the material.
+Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Material& material);
+
+// The same with the side already chosen and the normal already oriented.
+Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 normal, const SurfaceMaterial& material);
+
+}  // namespace shadelab

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages shadelab builds and tests with. Idempotent: when everything is
+# already installed it only checks (well under a second) and touches nothing.
+set -euo pipefail
+
+packages=(
+  g++ cmake ninja-build pkg-config ccache
+  libglm-dev libfmt-dev nlohmann-json3-dev libcli11-dev
+  libtinyobjloader-dev libstb-dev libtinyexr-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libosmesa6-dev   # the OpenGL reference for the gl model's tests (Mesa's off-screen GL)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = "installed" ] || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages: ${missing[*]}; run as root (or with sudo)" >&2
+  exit 1
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,70 @@
+// cli/commands.hpp — what each `shadelab` subcommand does, apart from parsing its arguments.
+//
+// main.cpp owns the argument parser (CLI11, kept to that one translation unit for build time);
+// these functions own the work and the messages. Each returns the process exit code:
+// 0 success, 2 bad input (one line on stderr), 1 an internal error.
+#pragma once
+
+#include <cstdio>
+#include <exception>
+#include <new>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shadelab/core/error.hpp"
+#include "shadelab/core/math.hpp"
+#include "shadelab/scene/settings.hpp"
+
+namespace shadelab::cli {
+
+// A command line's settings: each one given overrides the scene's own.
+struct SettingsOverrides {
+  std::optional<int> width, height, threads;
+  std::optional<std::string> lighting, shading, backend, cull, encoding;
+  std::optional<Vec3> ambient, background;
+  std::optional<bool> local_viewer, two_sided;
+  std::optional<float> exposure;
+};
+
+// Applies `overrides` to `settings`; throws InputError naming the flag for a bad value.
+void apply_overrides(const SettingsOverrides& overrides, RenderSettings& settings);
+
+struct RenderOptions {
+  std::string scene = "showcase";
+  std::string output;
+  SettingsOverrides settings;
+  bool quiet = false;
+};
+int render_command(const RenderOptions& options);
+
+struct SheetOptions {
+  std::string scene = "showcase";
+  std::string output;
+  SettingsOverrides settings;
+  std::vector<std::string> lighting{"lambert", "phong", "blinn-phong"};
+  std::vector<std::string> shading{"flat", "gouraud", "phong"};
+  int cell_width = 320, cell_height = 240;
+};
+int sheet_command(const SheetOptions& options);
+
+int scenes_command();
+
+// Runs `body`, turning InputError into one line "shadelab COMMAND: <message>" and exit code 2.
+template <class Body>
+int guarded(const char* command, Body&& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "shadelab %s: %s\n", command, e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "shadelab %s: out of memory\n", command);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shadelab %s: internal error: %s\n", command, e.what());
+    return 1;
+  }
+}
+
+}  // namespace shadelab::cli

@@ -1,0 +1,99 @@
+// cli/main.cpp — the `shadelab` command: argument parsing only; the work is in commands.cpp.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "shadelab/scene/settings.hpp"
+
+namespace {
+
+using shadelab::cli::SettingsOverrides;
+
+// Binds an optional<T>: the value is set only when the flag is given.
+template <class T>
+CLI::Option* optional_option(CLI::App& app, const std::string& name, std::optional<T>& target, const std::string& help) {
+  return app.add_option_function<T>(name, [&target](const T& v) { target = v; }, help);
+}
+
+CLI::Option* optional_vec3(CLI::App& app, const std::string& name, std::optional<shadelab::Vec3>& target,
+                           const std::string& help) {
+  return app
+      .add_option_function<std::vector<float>>(
+          name, [&target](const std::vector<float>& v) { target = shadelab::Vec3(v[0], v[1], v[2]); }, help)
+      ->expected(3)
+      ->type_name("R G B");
+}
+
+void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
+  using shadelab::kMaxImageSide;
+  optional_option(app, "--width", s.width, "image width in pixels")->check(CLI::Range(1, kMaxImageSide));
+  optional_option(app, "--height", s.height, "image height in pixels")->check(CLI::Range(1, kMaxImageSide));
+  optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl")
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl"}));
+  optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  optional_option(app, "--backend", s.backend, "renderer: raster (ray and path come later)")
+      ->check(CLI::IsMember({"raster", "ray", "path"}));
+  optional_option(app, "--cull", s.cull, "face culling: none, back")->check(CLI::IsMember({"none", "back"}));
+  optional_option(app, "--encoding", s.encoding, "output encoding: srgb (for display) or linear")
+      ->check(CLI::IsMember({"srgb", "linear"}));
+  optional_vec3(app, "--ambient", s.ambient, "global ambient light (GL_LIGHT_MODEL_AMBIENT)");
+  optional_vec3(app, "--background", s.background, "background colour (linear)");
+  app.add_flag_function("--local-viewer,!--no-local-viewer", [&s](std::int64_t n) { s.local_viewer = n > 0; },
+                        "gl model: true view vector (GL_LIGHT_MODEL_LOCAL_VIEWER) or eye-space +Z");
+  app.add_flag_function("--two-sided,!--one-sided", [&s](std::int64_t n) { s.two_sided = n > 0; },
+                        "light back faces with the flipped normal and the back material");
+  optional_option(app, "--exposure", s.exposure, "exposure in stops (values scaled by 2^EV)")
+      ->check(CLI::Range(-64.0f, 64.0f));
+  optional_option(app, "--threads", s.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shadelab — lighting and shading, every formula visible.\n"
+               "Renders scene files, model files and built-in scenes with the classic local-illumination models."};
+  app.set_version_flag("--version", std::string("shadelab ") + SHADELAB_VERSION);
+  app.require_subcommand(1);
+
+  shadelab::cli::RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand("render", "render a scene to an image file");
+  render_cmd->add_option("scene", render.scene, "a .json scene file, an .obj model, or a built-in name (default: showcase)");
+  render_cmd->add_option("-o,--out", render.output, "output image: .png, .ppm, .pfm or .exr")->required();
+  render_cmd->add_flag("-q,--quiet", render.quiet, "print nothing on success");
+  add_settings_flags(*render_cmd, render.settings);
+
+  shadelab::cli::SheetOptions sheet;
+  CLI::App* sheet_cmd = app.add_subcommand("sheet", "render a labelled grid: lighting models x shading models");
+  sheet_cmd->add_option("scene", sheet.scene, "a scene file, model or built-in name (default: showcase)");
+  sheet_cmd->add_option("-o,--out", sheet.output, "output image")->required();
+  sheet_cmd->add_option("--rows", sheet.lighting, "lighting models, one row each")
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl"}));
+  sheet_cmd->add_option("--columns", sheet.shading, "shading models, one column each")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  sheet_cmd->add_option("--cell-width", sheet.cell_width, "width of one render")->check(CLI::Range(16, 4096));
+  sheet_cmd->add_option("--cell-height", sheet.cell_height, "height of one render")->check(CLI::Range(16, 4096));
+  add_settings_flags(*sheet_cmd, sheet.settings);
+
+  app.add_subcommand("scenes", "list the built-in scenes");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One clear line and exit code 2 for every mistake on the command line.
+    std::fprintf(stderr, "shadelab: %s (see shadelab --help)\n", e.what());
+    return 2;
+  }
+
+  using namespace shadelab::cli;
+  if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
+  if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
+  return guarded("scenes", [] { return scenes_command(); });
+}

@@ -1,0 +1,478 @@
+// image/io.cpp — owns reading and writing image files (.png .ppm .pfm .exr, plus what stb reads).
+//
+// Writing: encode (encode.cpp), serialise into memory, then write_file_atomically, so a failure
+// never leaves a half-written file. Reading: the format is recognised by the file's first bytes,
+// not its name, and every header field is checked against the file's length before anything is
+// allocated, so a malformed or hostile file is an InputError, never a crash or a huge allocation.
+#include "shadelab/image/io.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cassert>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include <unistd.h>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+#include <tinyexr.h>
+
+#include "shadelab/core/error.hpp"
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Sizes beyond these are refused before allocating: 32768 on a side, 2^28 pixels (3 GiB as floats).
+constexpr long long kMaxSide = 32768;
+constexpr long long kMaxPixels = 1LL << 28;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw InputError(path, "", what); }
+
+void check_dimensions(const std::string& path, long long width, long long height) {
+  if (width < 1 || height < 1)
+    fail(path, "image size " + std::to_string(width) + "x" + std::to_string(height) + " is empty");
+  if (width > kMaxSide || height > kMaxSide || width * height > kMaxPixels)
+    fail(path, "image size " + std::to_string(width) + "x" + std::to_string(height) + " is too large (at most " +
+                   std::to_string(kMaxSide) + " on a side and " + std::to_string(kMaxPixels) + " pixels)");
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool alpha_usable(const Image& image) { return image.has_alpha() && image.alpha.size() == image.pixels.size(); }
+
+// ---- little-endian floats (PFM) --------------------------------------------------------------
+
+void append_float_le(std::string& out, float value) {
+  auto bits = std::bit_cast<std::uint32_t>(value);
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((bits >> (8 * i)) & 0xFFu));
+}
+
+float read_float(const unsigned char* p, bool little_endian) {
+  std::uint32_t bits = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int shift = little_endian ? 8 * i : 8 * (3 - i);
+    bits |= static_cast<std::uint32_t>(p[i]) << shift;
+  }
+  return std::bit_cast<float>(bits);
+}
+
+// ---- encoders: an encoded float image → the bytes of a file -------------------------------------
+
+void append_bytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+}
+
+std::string encode_png(const std::string& path, const Image& encoded) {
+  const int channels = alpha_usable(encoded) ? 4 : 3;
+  std::vector<std::uint8_t> bytes(encoded.pixels.size() * static_cast<std::size_t>(channels));
+  for (std::size_t i = 0; i < encoded.pixels.size(); ++i) {
+    std::uint8_t* px = &bytes[i * static_cast<std::size_t>(channels)];
+    for (int c = 0; c < 3; ++c) px[c] = quantize_8bit(encoded.pixels[i][c]);
+    if (channels == 4) px[3] = quantize_8bit(encoded.alpha[i]);
+  }
+  std::string out;
+  if (!stbi_write_png_to_func(append_bytes, &out, encoded.width, encoded.height, channels, bytes.data(),
+                              encoded.width * channels))
+    fail(path, "PNG encoding failed");
+  return out;
+}
+
+std::string encode_ppm(const Image& encoded) {
+  std::string out = "P6\n" + std::to_string(encoded.width) + " " + std::to_string(encoded.height) + "\n255\n";
+  out.reserve(out.size() + 3 * encoded.pixels.size());
+  for (const Vec3& p : encoded.pixels)
+    for (int c = 0; c < 3; ++c) out.push_back(static_cast<char>(quantize_8bit(p[c])));
+  return out;
+}
+
+// PFM: a negative scale says little-endian; rows are stored from the bottom of the picture up.
+std::string encode_pfm(const Image& encoded) {
+  std::string out = "PF\n" + std::to_string(encoded.width) + " " + std::to_string(encoded.height) + "\n-1.0\n";
+  out.reserve(out.size() + 12 * encoded.pixels.size());
+  for (int y = encoded.height - 1; y >= 0; --y)
+    for (int x = 0; x < encoded.width; ++x)
+      for (int c = 0; c < 3; ++c) append_float_le(out, encoded.at(x, y)[c]);
+  return out;
+}
+
+// EXR: half-float channels, ZIP-compressed, named in the alphabetical order readers expect.
+std::string encode_exr(const std::string& path, const Image& encoded) {
+  const bool alpha = alpha_usable(encoded);
+  const std::vector<std::string> names = alpha ? std::vector<std::string>{"A", "B", "G", "R"}
+                                               : std::vector<std::string>{"B", "G", "R"};
+  const int channel_count = static_cast<int>(names.size());
+  std::vector<std::vector<float>> planes(names.size(), std::vector<float>(encoded.pixels.size()));
+  for (std::size_t i = 0; i < encoded.pixels.size(); ++i) {
+    const Vec3& p = encoded.pixels[i];
+    const std::size_t first = alpha ? 1 : 0;
+    if (alpha) planes[0][i] = encoded.alpha[i];
+    planes[first + 0][i] = p.b;
+    planes[first + 1][i] = p.g;
+    planes[first + 2][i] = p.r;
+  }
+  std::vector<unsigned char*> plane_pointers;
+  for (auto& plane : planes) plane_pointers.push_back(reinterpret_cast<unsigned char*>(plane.data()));
+
+  std::vector<EXRChannelInfo> channel_info(names.size());
+  std::vector<int> pixel_types(names.size(), TINYEXR_PIXELTYPE_FLOAT);
+  std::vector<int> requested_types(names.size(), TINYEXR_PIXELTYPE_HALF);
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    std::memset(&channel_info[c], 0, sizeof(EXRChannelInfo));
+    std::strncpy(channel_info[c].name, names[c].c_str(), sizeof(channel_info[c].name) - 1);
+  }
+
+  EXRHeader header;
+  InitEXRHeader(&header);
+  header.num_channels = channel_count;
+  header.channels = channel_info.data();
+  header.pixel_types = pixel_types.data();
+  header.requested_pixel_types = requested_types.data();
+  header.compression_type = TINYEXR_COMPRESSIONTYPE_ZIP;
+
+  EXRImage image;
+  InitEXRImage(&image);
+  image.num_channels = channel_count;
+  image.images = plane_pointers.data();
+  image.width = encoded.width;
+  image.height = encoded.height;
+
+  // The header's arrays are ours (vectors), so FreeEXRHeader must not be called on it.
+  unsigned char* memory = nullptr;
+  const char* error = nullptr;
+  const std::size_t size = SaveEXRImageToMemory(&image, &header, &memory, &error);
+  if (size == 0 || !memory) {
+    const std::string reason = error ? error : "unknown error";
+    if (error) FreeEXRErrorMessage(error);
+    std::free(memory);
+    fail(path, "EXR encoding failed: " + reason);
+  }
+  std::string out(reinterpret_cast<const char*>(memory), size);
+  std::free(memory);
+  return out;
+}
+
+// ---- decoders: the bytes of a file → a linear float image ---------------------------------------
+
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, std::string("cannot open the file: ") + std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) fail(path, "cannot read the file");
+  return bytes;
+}
+
+Image decode_with_stb(const std::string& path, const std::string& bytes) {
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) fail(path, "file too large");
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  const int length = static_cast<int>(bytes.size());
+  int width = 0, height = 0, components = 0;
+  if (!stbi_info_from_memory(data, length, &width, &height, &components))
+    fail(path, std::string("not a readable image: ") + stbi_failure_reason());
+  check_dimensions(path, width, height);
+  const int wanted = components == 2 || components == 4 ? 4 : 3;
+
+  Image image(width, height);
+  if (wanted == 4) image.alpha.resize(image.pixels.size());
+  auto store = [&](auto* samples, float scale) {
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+      const auto* px = samples + i * static_cast<std::size_t>(wanted);
+      image.pixels[i] = Vec3(static_cast<float>(px[0]), static_cast<float>(px[1]), static_cast<float>(px[2])) * scale;
+      if (wanted == 4) image.alpha[i] = static_cast<float>(px[3]) * scale;
+    }
+  };
+  int w = 0, h = 0, n = 0;
+  if (stbi_is_hdr_from_memory(data, length)) {
+    std::unique_ptr<float, void (*)(void*)> samples(stbi_loadf_from_memory(data, length, &w, &h, &n, wanted), stbi_image_free);
+    if (!samples) fail(path, std::string("cannot decode the image: ") + stbi_failure_reason());
+    store(samples.get(), 1.0f);
+  } else if (stbi_is_16_bit_from_memory(data, length)) {
+    std::unique_ptr<stbi_us, void (*)(void*)> samples(stbi_load_16_from_memory(data, length, &w, &h, &n, wanted), stbi_image_free);
+    if (!samples) fail(path, std::string("cannot decode the image: ") + stbi_failure_reason());
+    store(samples.get(), 1.0f / 65535.0f);
+  } else {
+    std::unique_ptr<stbi_uc, void (*)(void*)> samples(stbi_load_from_memory(data, length, &w, &h, &n, wanted), stbi_image_free);
+    if (!samples) fail(path, std::string("cannot decode the image: ") + stbi_failure_reason());
+    store(samples.get(), 1.0f / 255.0f);
+  }
+  if (w != width || h != height) fail(path, "the image size changed between header and decode");
+  return image;
+}
+
+// A cursor over a Netpbm-style header: whitespace- and comment-separated ASCII tokens.
+class HeaderReader {
+ public:
+  HeaderReader(const std::string& path, const std::string& bytes) : path_(path), bytes_(bytes) {}
+
+  std::size_t position() const { return pos_; }
+  void skip(std::size_t n) { pos_ += n; }
+
+  // The next whitespace-separated token; '#' starts a comment to the end of the line.
+  std::string_view token(const char* what) {
+    for (;;) {
+      while (pos_ < bytes_.size() && is_space(bytes_[pos_])) ++pos_;
+      if (pos_ < bytes_.size() && bytes_[pos_] == '#') {
+        while (pos_ < bytes_.size() && bytes_[pos_] != '\n' && bytes_[pos_] != '\r') ++pos_;
+        continue;
+      }
+      break;
+    }
+    const std::size_t start = pos_;
+    while (pos_ < bytes_.size() && !is_space(bytes_[pos_]) && bytes_[pos_] != '#') ++pos_;
+    if (pos_ == start) fail(path_, std::string("unexpected end of the file: expected the ") + what);
+    return std::string_view(bytes_).substr(start, pos_ - start);
+  }
+
+  long long integer(const char* what, long long min, long long max) {
+    const std::string_view t = token(what);
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+    if (ec != std::errc() || end != t.data() + t.size())
+      fail(path_, std::string("bad ") + what + " '" + std::string(t) + "'; expected a whole number");
+    if (value < min || value > max)
+      fail(path_, std::string(what) + " " + std::to_string(value) + " is out of range; expected " + std::to_string(min) +
+                      ".." + std::to_string(max));
+    return value;
+  }
+
+  double real(const char* what) {
+    const std::string_view t = token(what);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+    if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value))
+      fail(path_, std::string("bad ") + what + " '" + std::string(t) + "'; expected a number");
+    return value;
+  }
+
+  // Binary data starts after exactly one whitespace character following the last header field.
+  void end_of_header() {
+    if (pos_ >= bytes_.size() || !is_space(bytes_[pos_])) fail(path_, "truncated header: no pixel data follows it");
+    ++pos_;
+  }
+
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
+ private:
+  const std::string& path_;
+  const std::string& bytes_;
+  std::size_t pos_ = 0;
+};
+
+void require_bytes(const std::string& path, std::size_t available, std::size_t needed) {
+  if (available < needed)
+    fail(path, "truncated pixel data: expected " + std::to_string(needed) + " bytes, found " + std::to_string(available));
+}
+
+// P6/P5 binary and P3/P2 ASCII, colour and grey, maxval up to 65535 (two bytes, big-endian, above 255).
+Image decode_ppm(const std::string& path, const std::string& bytes) {
+  const char kind = bytes[1];
+  const bool ascii = kind == '3' || kind == '2';
+  const int channels = kind == '6' || kind == '3' ? 3 : 1;
+  HeaderReader header(path, bytes);
+  header.skip(2);
+  const long long width = header.integer("width", 1, kMaxSide);
+  const long long height = header.integer("height", 1, kMaxSide);
+  check_dimensions(path, width, height);
+  const long long maxval = header.integer("maxval", 1, 65535);
+  const std::size_t samples = static_cast<std::size_t>(width * height) * static_cast<std::size_t>(channels);
+  if (ascii) {
+    // Each ASCII sample takes at least two bytes ("0 "), which bounds the size before allocating.
+    require_bytes(path, bytes.size() - header.position(), samples);
+  } else {
+    header.end_of_header();
+    require_bytes(path, bytes.size() - header.position(), samples * (maxval > 255 ? 2 : 1));
+  }
+
+  Image image(static_cast<int>(width), static_cast<int>(height));
+  const float scale = 1.0f / static_cast<float>(maxval);
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data()) + header.position();
+  for (std::size_t s = 0; s < samples; ++s) {
+    long long value = 0;
+    if (ascii) {
+      value = header.integer("sample", 0, maxval);
+    } else if (maxval > 255) {
+      value = (static_cast<long long>(data[2 * s]) << 8) | data[2 * s + 1];
+    } else {
+      value = data[s];
+    }
+    if (value > maxval)
+      fail(path, "sample " + std::to_string(value) + " exceeds maxval " + std::to_string(maxval));
+    const float v = static_cast<float>(value) * scale;
+    const std::size_t pixel = s / static_cast<std::size_t>(channels);
+    if (channels == 3) image.pixels[pixel][static_cast<int>(s % 3)] = v;
+    else image.pixels[pixel] = Vec3(v);
+  }
+  return image;
+}
+
+// PF (RGB) and Pf (grey); a negative scale means little-endian; rows stored bottom to top.
+Image decode_pfm(const std::string& path, const std::string& bytes) {
+  const int channels = bytes[1] == 'F' ? 3 : 1;
+  HeaderReader header(path, bytes);
+  header.skip(2);
+  const long long width = header.integer("width", 1, kMaxSide);
+  const long long height = header.integer("height", 1, kMaxSide);
+  check_dimensions(path, width, height);
+  const double scale = header.real("scale");
+  if (scale == 0.0) fail(path, "bad scale 0; expected a negative (little-endian) or positive (big-endian) number");
+  header.end_of_header();
+  const bool little_endian = scale < 0.0;
+  const std::size_t samples = static_cast<std::size_t>(width * height) * static_cast<std::size_t>(channels);
+  require_bytes(path, bytes.size() - header.position(), 4 * samples);
+
+  Image image(static_cast<int>(width), static_cast<int>(height));
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data()) + header.position();
+  for (int row = 0; row < image.height; ++row) {
+    const int y = image.height - 1 - row;  // the first stored row is the bottom of the picture
+    for (int x = 0; x < image.width; ++x) {
+      const std::size_t first = (static_cast<std::size_t>(row) * image.width + x) * static_cast<std::size_t>(channels);
+      if (channels == 3) {
+        image.at(x, y) = Vec3(read_float(data + 4 * first, little_endian), read_float(data + 4 * (first + 1), little_endian),
+                              read_float(data + 4 * (first + 2), little_endian));
+      } else {
+        image.at(x, y) = Vec3(read_float(data + 4 * first, little_endian));
+      }
+    }
+  }
+  return image;
+}
+
+Image decode_exr(const std::string& path, const std::string& bytes) {
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  EXRVersion version;
+  if (ParseEXRVersionFromMemory(&version, data, bytes.size()) != TINYEXR_SUCCESS) fail(path, "not a valid EXR file");
+  if (version.multipart || version.non_image) fail(path, "multi-part and deep EXR files are not supported");
+  EXRHeader header;
+  InitEXRHeader(&header);
+  const char* error = nullptr;
+  auto error_text = [&error]() {
+    std::string s = error ? error : "unknown error";
+    if (error) FreeEXRErrorMessage(error);
+    error = nullptr;
+    return s;
+  };
+  if (ParseEXRHeaderFromMemory(&header, &version, data, bytes.size(), &error) != TINYEXR_SUCCESS)
+    fail(path, "bad EXR header: " + error_text());
+  bool has_alpha = false;
+  for (int c = 0; c < header.num_channels; ++c)
+    if (std::string_view(header.channels[c].name) == "A") has_alpha = true;
+  const long long width = static_cast<long long>(header.data_window.max_x) - header.data_window.min_x + 1;
+  const long long height = static_cast<long long>(header.data_window.max_y) - header.data_window.min_y + 1;
+  FreeEXRHeader(&header);
+  check_dimensions(path, width, height);
+
+  float* rgba = nullptr;
+  int w = 0, h = 0;
+  if (LoadEXRFromMemory(&rgba, &w, &h, data, bytes.size(), &error) != TINYEXR_SUCCESS) {
+    std::free(rgba);
+    fail(path, "cannot decode the EXR image: " + error_text());
+  }
+  std::unique_ptr<float, void (*)(void*)> owned(rgba, std::free);
+  if (w != width || h != height) fail(path, "the EXR image size changed between header and decode");
+  Image image(w, h);
+  if (has_alpha) image.alpha.resize(image.pixels.size());
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    image.pixels[i] = Vec3(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]);
+    if (has_alpha) image.alpha[i] = rgba[4 * i + 3];
+  }
+  return image;
+}
+
+bool starts_with(const std::string& bytes, std::string_view prefix) {
+  return bytes.size() >= prefix.size() && std::string_view(bytes).substr(0, prefix.size()) == prefix;
+}
+
+std::atomic<unsigned long> temporary_counter{0};
+
+}  // namespace
+
+ImageFormat image_format_for(const std::string& path) {
+  const std::string extension = lower(fs::path(path).extension().string());
+  if (extension == ".png") return ImageFormat::png;
+  if (extension == ".ppm") return ImageFormat::ppm;
+  if (extension == ".pfm") return ImageFormat::pfm;
+  if (extension == ".exr") return ImageFormat::exr;
+  if (extension.empty()) fail(path, "no file extension to tell the image format; expected .png, .ppm, .pfm or .exr");
+  fail(path, "unsupported image format '" + fs::path(path).extension().string() + "'; expected .png, .ppm, .pfm or .exr");
+}
+
+void write_image(const std::string& path, const Image& linear, const EncodeSettings& settings) {
+  const ImageFormat format = image_format_for(path);
+  assert(linear.pixels.size() == static_cast<std::size_t>(linear.width) * static_cast<std::size_t>(linear.height));
+  if (linear.width < 1 || linear.height < 1) fail(path, "cannot write an empty image");
+  // Float formats keep values above 1 (and the extended sRGB curve there); 8-bit formats clamp in
+  // quantize_8bit.
+  const Image encoded = apply_encoding(linear, settings);
+  std::string bytes;
+  switch (format) {
+    case ImageFormat::png: bytes = encode_png(path, encoded); break;
+    case ImageFormat::ppm: bytes = encode_ppm(encoded); break;
+    case ImageFormat::pfm: bytes = encode_pfm(encoded); break;
+    case ImageFormat::exr: bytes = encode_exr(path, encoded); break;
+  }
+  write_file_atomically(path, bytes);
+}
+
+Image read_image(const std::string& path) {
+  const std::string bytes = read_whole_file(path);
+  if (bytes.empty()) fail(path, "the file is empty");
+  if (starts_with(bytes, "P6") || starts_with(bytes, "P3") || starts_with(bytes, "P5") || starts_with(bytes, "P2"))
+    return decode_ppm(path, bytes);
+  if (starts_with(bytes, "PF") || starts_with(bytes, "Pf")) return decode_pfm(path, bytes);
+  if (starts_with(bytes, std::string_view("\x76\x2f\x31\x01", 4))) return decode_exr(path, bytes);
+  // PNG, JPEG and whatever else stb_image knows (BMP, TGA, HDR, ...).
+  return decode_with_stb(path, bytes);
+}
+
+void write_file_atomically(const std::string& path, const std::string& bytes) {
+  const fs::path target(path);
+  if (path.empty() || !target.has_filename()) fail(path, "cannot write: not a file name");
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  // A hidden name beside the target: rename() is atomic only within one file system.
+  const fs::path temporary = folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                                       std::to_string(temporary_counter.fetch_add(1)));
+
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (!file) {
+    const int error = errno;
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+      fail(path, "cannot write: the folder '" + folder.string() + "' does not exist");
+    fail(path, std::string("cannot write: ") + std::strerror(error));
+  }
+  const std::size_t written = std::fwrite(bytes.data(), 1, bytes.size(), file);
+  const int write_error = written == bytes.size() ? 0 : errno;
+  const bool closed = std::fclose(file) == 0;
+  const int close_error = closed ? 0 : errno;
+  std::error_code ec;
+  if (written != bytes.size() || !closed) {
+    fs::remove(temporary, ec);
+    fail(path, std::string("cannot write: ") + std::strerror(write_error ? write_error : close_error));
+  }
+  fs::rename(temporary, target, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    fail(path, "cannot write: " + ec.message());
+  }
+}
+
+}  // namespace shadelab

@@ -1,0 +1,139 @@
+// src/scene/scene_json.cpp — JSON scene files (SCENE_FORMAT.md): the document, camera, settings and
+// materials. Lights and objects live in scene_json_lights.cpp and scene_json_objects.cpp.
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "scene_json_sections.hpp"
+#include "shadelab/scene/load.hpp"
+
+namespace shadelab {
+namespace json {
+
+std::string resolve_path(const std::filesystem::path& base_dir, const std::string& written) {
+  const std::filesystem::path p(written);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (base_dir / p).lexically_normal().string();
+}
+
+namespace {
+
+constexpr float kMaxShininess = 10000.0f;
+
+Camera parse_camera(const JsonNode& node) {
+  node.expect_object({"eye", "target", "up", "fov_y", "near", "far"}, "the camera");
+  Camera camera;
+  if (auto v = node.find("eye")) camera.eye = v->vec3();
+  if (auto v = node.find("target")) camera.target = v->vec3();
+  if (auto v = node.find("up")) camera.up = v->direction();
+  if (auto v = node.find("fov_y")) {
+    camera.fov_y = v->number();
+    if (!(camera.fov_y > 0.0f && camera.fov_y < 180.0f))
+      v->fail(fmt::format("expected a vertical field of view in degrees, 0 < fov_y < 180, got {}", camera.fov_y));
+  }
+  if (auto v = node.find("near")) camera.near = v->positive();
+  if (auto v = node.find("far")) {
+    camera.far = v->number();
+    if (!(camera.far > camera.near))
+      v->fail(fmt::format("expected far > near ({}), got {}", camera.near, camera.far));
+  }
+  // gluLookAt has no answer for these: there is no view direction, or no way to tell which way is up.
+  const DVec3 forward = DVec3(camera.target) - DVec3(camera.eye);
+  if (glm::length(forward) == 0.0)
+    node.fail("expected the eye and the target at different points (there is no view direction)");
+  const double sin_angle = glm::length(glm::cross(glm::normalize(forward), glm::normalize(DVec3(camera.up))));
+  if (sin_angle < 1e-6) (node.has("up") ? node.at("up") : node).fail("expected an up vector not parallel to the view direction");
+  return camera;
+}
+
+RenderSettings parse_settings(const JsonNode& node) {
+  node.expect_object({"width", "height", "lighting", "shading", "backend", "ambient", "background", "local_viewer",
+                      "two_sided", "cull", "exposure", "output"},
+                     "the settings");
+  RenderSettings s;
+  if (auto v = node.find("width")) s.width = static_cast<int>(v->integer_in(1, kMaxImageSide));
+  if (auto v = node.find("height")) s.height = static_cast<int>(v->integer_in(1, kMaxImageSide));
+  // The names come from settings.cpp, so the file and the command line accept the same words.
+  if (auto v = node.find("lighting")) s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl"}));
+  if (auto v = node.find("shading")) s.shading = *parse_shading_model(v->one_of({"flat", "gouraud", "phong"}));
+  if (auto v = node.find("backend")) s.backend = *parse_backend(v->one_of({"raster", "ray", "path"}));
+  if (auto v = node.find("ambient")) s.ambient = v->color();
+  if (auto v = node.find("background")) s.background = v->color();
+  if (auto v = node.find("local_viewer")) s.local_viewer = v->boolean();
+  if (auto v = node.find("two_sided")) s.two_sided = v->boolean();
+  if (auto v = node.find("cull")) s.cull = *parse_cull_mode(v->one_of({"none", "back"}));
+  if (auto v = node.find("exposure")) s.exposure = v->number_in(-64.0f, 64.0f);
+  if (auto v = node.find("output")) s.output = *parse_output_encoding(v->one_of({"srgb", "linear"}));
+  return s;
+}
+
+std::string parse_map_path(const JsonNode& node, const SceneParse& parse) {
+  const std::string written = node.string();
+  if (written.empty()) node.fail("expected a texture file path, got an empty string");
+  // Textures are read by the shading module at render time; here we only anchor the path.
+  return resolve_path(parse.base_dir, written);
+}
+
+// The fields of one side of a material; `side` is "a material" or "a material's back".
+void parse_surface(const JsonNode& node, SurfaceMaterial& m, const SceneParse& parse, bool allow_back) {
+  std::vector<std::string_view> keys{"ambient",  "diffuse",     "specular",   "shininess", "emission",
+                                     "diffuse_map", "bump_map", "bump_scale", "normal_map"};
+  if (allow_back) keys.push_back("back");
+  node.expect_object(keys, allow_back ? "a material" : "a material's back");
+  if (auto v = node.find("ambient")) m.ambient = v->color();
+  if (auto v = node.find("diffuse")) m.diffuse = v->color();
+  if (auto v = node.find("specular")) m.specular = v->color();
+  if (auto v = node.find("emission")) m.emission = v->color();
+  if (auto v = node.find("shininess")) m.shininess = v->number_in(0.0f, kMaxShininess);
+  if (auto v = node.find("diffuse_map")) m.diffuse_map = parse_map_path(*v, parse);
+  if (auto v = node.find("bump_map")) m.bump_map = parse_map_path(*v, parse);
+  if (auto v = node.find("bump_scale")) m.bump_scale = v->number();
+  if (auto v = node.find("normal_map")) m.normal_map = parse_map_path(*v, parse);
+}
+
+void parse_materials(const JsonNode& node, SceneParse& parse) {
+  if (!node.is_object()) node.fail("expected an object of named materials, e.g. {\"red\": {\"diffuse\": [0.8, 0, 0]}}");
+  for (const auto& [name, value] : node.members()) {
+    Material material;
+    material.name = name;
+    parse_surface(value, material.front, parse, true);
+    // The back starts as the front, so "back" only names what differs.
+    material.back = material.front;
+    if (auto back = value.find("back")) parse_surface(*back, material.back, parse, false);
+    parse.material_index[name] = static_cast<std::uint32_t>(parse.scene.materials.size());
+    parse.scene.materials.push_back(std::move(material));
+  }
+}
+
+}  // namespace
+}  // namespace json
+
+Scene parse_scene_json(const std::string& text, const std::string& path) {
+  const nlohmann::json document = json::parse_document(text, path);
+  const json::JsonNode root(document, "", path);
+  root.expect_object({"camera", "settings", "materials", "lights", "objects"}, "a scene");
+
+  Scene scene;
+  scene.name = path;
+  json::SceneParse parse{path, std::filesystem::path(path).parent_path(), scene, {}, {}, {}};
+  if (auto v = root.find("camera")) scene.camera = json::parse_camera(*v);
+  if (auto v = root.find("settings")) scene.settings = json::parse_settings(*v);
+  // Materials before objects: objects name them.
+  if (auto v = root.find("materials")) json::parse_materials(*v, parse);
+  if (auto v = root.find("lights"))
+    for (const json::JsonNode& light : v->elements()) scene.lights.push_back(json::parse_light(light));
+  if (auto v = root.find("objects")) json::parse_objects(*v, parse);
+  return scene;
+}
+
+Scene load_scene_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the scene file (expected a readable .json file)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "cannot read the scene file");
+  return parse_scene_json(text.str(), path);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,49 @@
+#include "shadelab/scene/settings.hpp"
+
+#include <array>
+#include <utility>
+
+namespace shadelab {
+namespace {
+
+template <class Enum, std::size_t N>
+using Names = std::array<std::pair<Enum, std::string_view>, N>;
+
+constexpr Names<LightingModel, 4> kLighting{{{LightingModel::lambert, "lambert"},
+                                             {LightingModel::phong, "phong"},
+                                             {LightingModel::blinn_phong, "blinn-phong"},
+                                             {LightingModel::gl, "gl"}}};
+constexpr Names<ShadingModel, 3> kShading{
+    {{ShadingModel::flat, "flat"}, {ShadingModel::gouraud, "gouraud"}, {ShadingModel::phong, "phong"}}};
+constexpr Names<Backend, 3> kBackend{{{Backend::raster, "raster"}, {Backend::ray, "ray"}, {Backend::path, "path"}}};
+constexpr Names<CullMode, 2> kCull{{{CullMode::none, "none"}, {CullMode::back, "back"}}};
+constexpr Names<OutputEncoding, 2> kOutput{{{OutputEncoding::srgb, "srgb"}, {OutputEncoding::linear, "linear"}}};
+
+template <class Enum, std::size_t N>
+std::string_view name_of(const Names<Enum, N>& names, Enum value) {
+  for (const auto& [e, s] : names)
+    if (e == value) return s;
+  return "?";
+}
+
+template <class Enum, std::size_t N>
+std::optional<Enum> value_of(const Names<Enum, N>& names, std::string_view text) {
+  for (const auto& [e, s] : names)
+    if (s == text) return e;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view to_string(LightingModel m) { return name_of(kLighting, m); }
+std::string_view to_string(ShadingModel m) { return name_of(kShading, m); }
+std::string_view to_string(Backend b) { return name_of(kBackend, b); }
+std::string_view to_string(CullMode c) { return name_of(kCull, c); }
+std::string_view to_string(OutputEncoding e) { return name_of(kOutput, e); }
+std::optional<LightingModel> parse_lighting_model(std::string_view s) { return value_of(kLighting, s); }
+std::optional<ShadingModel> parse_shading_model(std::string_view s) { return value_of(kShading, s); }
+std::optional<Backend> parse_backend(std::string_view s) { return value_of(kBackend, s); }
+std::optional<CullMode> parse_cull_mode(std::string_view s) { return value_of(kCull, s); }
+std::optional<OutputEncoding> parse_output_encoding(std::string_view s) { return value_of(kOutput, s); }
+
+}  // namespace shadelab

@@ -1,0 +1,136 @@
+#include "shadelab/shading/lighting.hpp"
+
+#include <cmath>
+
+#include "shadelab/core/transform.hpp"
+
+namespace shadelab {
+namespace {
+
+constexpr float kInvFourPi = 1.0f / (4.0f * kPi);
+
+ShadingLight from(const PointLight& p) {
+  ShadingLight s;
+  s.position = Vec4(p.position, 1.0f);
+  s.diffuse = s.specular = p.power * kInvFourPi * p.color;  // I = Φ/4π
+  s.attenuation = Vec3(0.0f, 0.0f, 1.0f);                   // inverse-square law
+  return s;
+}
+
+ShadingLight from(const DirectionalLight& d) {
+  ShadingLight s;
+  s.position = Vec4(-glm::normalize(d.direction), 0.0f);  // toward the light
+  s.diffuse = s.specular = d.intensity * d.color;
+  return s;
+}
+
+ShadingLight from(const SpotLight& sp) {
+  ShadingLight s = from(PointLight{sp.position, sp.power, sp.color});
+  s.spot_direction = glm::normalize(sp.direction);
+  s.spot_exponent = sp.exponent;
+  s.spot_cos_cutoff = sp.cutoff >= 180.0f ? -1.0f : std::cos(radians(sp.cutoff));
+  return s;
+}
+
+ShadingLight from(const GlLight& g) {
+  ShadingLight s;
+  if (g.position.w == 0.0f) {
+    s.position = Vec4(glm::normalize(Vec3(g.position)), 0.0f);
+  } else {
+    s.position = Vec4(Vec3(g.position) / g.position.w, 1.0f);
+  }
+  s.ambient = g.ambient;
+  s.diffuse = g.diffuse;
+  s.specular = g.specular;
+  s.attenuation = g.attenuation;
+  s.spot_direction = glm::normalize(g.spot_direction);
+  s.spot_exponent = g.spot_exponent;
+  s.spot_cos_cutoff = g.spot_cutoff >= 180.0f ? -1.0f : std::cos(radians(g.spot_cutoff));
+  return s;
+}
+
+}  // namespace
+
+ShadingLight to_shading_light(const Light& light) {
+  return std::visit([](const auto& source) { return from(source); }, light.source);
+}
+
+std::vector<ShadingLight> prepare_lights(std::span<const Light> lights) {
+  std::vector<ShadingLight> out;
+  out.reserve(lights.size());
+  for (const Light& light : lights)
+    if (light.enabled) out.push_back(to_shading_light(light));
+  return out;
+}
+
+ShadingContext make_shading_context(const Scene& scene, const RenderSettings& settings,
+                                    std::span<const ShadingLight> lights) {
+  ShadingContext c;
+  c.model = settings.lighting;
+  c.lights = lights;
+  c.global_ambient = settings.ambient;
+  c.eye = scene.camera.eye;
+  const Vec3 back = scene.camera.eye - scene.camera.target;
+  c.infinite_view = glm::length(back) > 0.0f ? glm::normalize(back) : Vec3(0.0f, 0.0f, 1.0f);
+  c.local_viewer = settings.local_viewer;
+  c.two_sided = settings.two_sided;
+  return c;
+}
+
+LightIncidence light_incidence(const ShadingLight& light, Vec3 p) {
+  LightIncidence in;
+  if (light.position.w == 0.0f) {
+    // Directional (w = 0): att = spot = 1 (OpenGL 2.1 §2.14.1).
+    in.to_light = Vec3(light.position);
+    in.distance = std::numeric_limits<float>::infinity();
+    in.scale = 1.0f;
+    return in;
+  }
+  const Vec3 d = Vec3(light.position) - p;
+  in.distance = glm::length(d);
+  if (!(in.distance > 0.0f)) return in;  // a light inside the surface point lights nothing
+  in.to_light = d / in.distance;
+  in.scale = attenuation(light.attenuation, in.distance) * spot_factor(light, in.to_light);
+  return in;
+}
+
+Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceMaterial& m) {
+  const bool gl = context.model == LightingModel::gl;
+  const bool true_view = !gl || context.local_viewer;
+  const Vec3 to_eye = context.eye - position;
+  const float eye_distance = glm::length(to_eye);
+  const Vec3 v = true_view && eye_distance > 0.0f ? to_eye / eye_distance : context.infinite_view;
+
+  // Le + ρa·A
+  Vec3 colour = m.emission + m.ambient * context.global_ambient;
+  // The radiometric models divide the diffuse reflectance by π (a Lambertian BRDF); gl does not.
+  const Vec3 diffuse_reflectance = gl ? m.diffuse : m.diffuse / kPi;
+
+  for (const ShadingLight& light : context.lights) {
+    const LightIncidence in = light_incidence(light, position);
+    if (in.scale == 0.0f) continue;
+    const float n_dot_l = glm::dot(n, in.to_light);
+    Vec3 term = m.ambient * light.ambient + lambert_cosine(n, in.to_light) * diffuse_reflectance * light.diffuse;
+    if (n_dot_l > 0.0f) {  // f = 0 where N·L ≤ 0
+      float specular = 0.0f;
+      switch (context.model) {
+        case LightingModel::lambert: break;
+        case LightingModel::phong: specular = phong_specular(n, in.to_light, v, m.shininess); break;
+        case LightingModel::blinn_phong:
+        case LightingModel::gl: specular = blinn_phong_specular(n, half_vector(in.to_light, v), m.shininess); break;
+      }
+      term += specular * m.specular * light.specular;
+    }
+    colour += in.scale * term;
+  }
+  // OpenGL clamps each lit colour to [0,1]; the gl model does the same, on purpose, to match it.
+  if (gl) colour = glm::clamp(colour, Vec3(0.0f), Vec3(1.0f));
+  return colour;
+}
+
+Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Material& material) {
+  if (!point.front_facing && context.two_sided) return shade_side(context, point.position, -point.normal, material.back);
+  return shade_side(context, point.position, point.normal, material.front);
+}
+
+}  // namespace shadelab

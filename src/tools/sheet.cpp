@@ -1,0 +1,49 @@
+#include "shadelab/tools/sheet.hpp"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <stb_easy_font.h>
+
+#include "shadelab/render/render.hpp"
+
+namespace shadelab {
+
+void draw_label(Image& image, int x, int y, const char* text, int scale, Vec3 colour) {
+  // stb_easy_font emits axis-aligned quads (4 vertices of 16 bytes: x, y, z, colour); fill each one.
+  std::vector<float> buffer(16 * 1024);  // 16 floats per quad
+  const int quads = stb_easy_font_print(0.0f, 0.0f, const_cast<char*>(text), nullptr, buffer.data(),
+                                        static_cast<int>(buffer.size() * sizeof(float)));
+  for (int q = 0; q < quads; ++q) {
+    const float* v = buffer.data() + 16 * q;
+    const int x0 = x + static_cast<int>(v[0]) * scale, y0 = y + static_cast<int>(v[1]) * scale;
+    const int x1 = x + static_cast<int>(v[8]) * scale, y1 = y + static_cast<int>(v[9]) * scale;
+    for (int py = std::max(0, y0); py < std::min(image.height, y1); ++py)
+      for (int px = std::max(0, x0); px < std::min(image.width, x1); ++px) image.at(px, py) = colour;
+  }
+}
+
+Image make_comparison_sheet(const Scene& scene, const RenderSettings& settings, const SheetLayout& layout) {
+  const int cell_w = settings.width, cell_h = settings.height, label_h = layout.label_height;
+  const int columns = static_cast<int>(layout.shading.size());
+  const int rows = static_cast<int>(layout.lighting.size());
+  Image sheet(columns * cell_w, rows * (cell_h + label_h), Vec3(0.02f));
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) {
+      RenderSettings cell = settings;
+      cell.lighting = layout.lighting[static_cast<std::size_t>(r)];
+      cell.shading = layout.shading[static_cast<std::size_t>(c)];
+      const Image image = render(scene, cell);
+      const int ox = c * cell_w, oy = r * (cell_h + label_h) + label_h;
+      for (int y = 0; y < cell_h; ++y)
+        for (int x = 0; x < cell_w; ++x) sheet.at(ox + x, oy + y) = image.at(x, y);
+      const std::string label = std::string(to_string(cell.lighting)) + " lighting, " +
+                                std::string(to_string(cell.shading)) + " shading";
+      draw_label(sheet, ox + 6, oy - label_h + 3, label.c_str(), 2, Vec3(1.0f));
+    }
+  }
+  return sheet;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,41 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# Small helpers shared by the tests: temporary folders, golden-image comparison, running the CLI.
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(shadelab_test_support STATIC ${support_sources})
+target_include_directories(shadelab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shadelab_test_support PUBLIC shadelab GTest::gtest fmt::fmt)
+target_compile_definitions(shadelab_test_support PUBLIC
+  SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SHADELAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+  SHADELAB_BINARY="$<TARGET_FILE:shadelab_cli>")
+
+# One test program per module folder (tests mirror src/).
+foreach(module core image scene shading raster render cli tools)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(test_sources)
+    set(target shadelab_tests_${module})
+    add_executable(${target} ${test_sources})
+    target_link_libraries(${target} PRIVATE shadelab_test_support GTest::gtest_main)
+    shadelab_warnings(${target})
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${module}." PROPERTIES TIMEOUT 300)
+  endif()
+endforeach()
+if(TARGET shadelab_tests_cli)
+  add_dependencies(shadelab_tests_cli shadelab_cli)  # the CLI tests run the real binary
+endif()
+
+# The gl model against Mesa's OpenGL itself, where OSMesa is installed (scripts/setup.sh installs it).
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+if(OSMESA_FOUND)
+  file(GLOB gl_reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl_reference/*.cpp)
+  if(gl_reference_sources)
+    add_executable(shadelab_tests_gl_reference ${gl_reference_sources})
+    target_link_libraries(shadelab_tests_gl_reference PRIVATE shadelab_test_support GTest::gtest_main PkgConfig::OSMESA)
+    shadelab_warnings(shadelab_tests_gl_reference)
+    gtest_discover_tests(shadelab_tests_gl_reference DISCOVERY_TIMEOUT 60 TEST_PREFIX "gl_reference." PROPERTIES TIMEOUT 300)
+  endif()
+else()
+  message(STATUS "OSMesa not found: the OpenGL reference tests are not built")
+endif()
