@@ -160,6 +160,12 @@ float JsonNode::positive() const {
   return x;
 }
 
+float JsonNode::non_negative() const {
+  const float x = number();
+  if (!(x >= 0.0f)) fail(fmt::format("expected a number >= 0, got {}", x));
+  return x;
+}
+
 std::int64_t JsonNode::integer_in(std::int64_t lo, std::int64_t hi) const {
   if (!value_->is_number()) fail("expected an integer, got " + type_name());
   const double d = value_->get<double>();

@@ -62,6 +62,8 @@ class JsonNode {
   float number_in(float lo, float hi) const;
   // A number > 0.
   float positive() const;
+  // A number >= 0.
+  float non_negative() const;
   // An integer in [lo, hi] (a float with an integral value counts).
   std::int64_t integer_in(std::int64_t lo, std::int64_t hi) const;
   bool boolean() const;

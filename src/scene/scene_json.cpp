@@ -33,11 +33,9 @@ Camera parse_camera(const JsonNode& node) {
       v->fail(fmt::format("expected a vertical field of view in degrees, 0 < fov_y < 180, got {}", camera.fov_y));
   }
   if (auto v = node.find("near")) camera.near = v->positive();
-  if (auto v = node.find("far")) {
-    camera.far = v->number();
-    if (!(camera.far > camera.near))
-      v->fail(fmt::format("expected far > near ({}), got {}", camera.near, camera.far));
-  }
+  if (auto v = node.find("far")) camera.far = v->number();
+  if (!(camera.far > camera.near))
+    node.at(node.has("far") ? "far" : "near").fail(fmt::format("expected far > near ({}), got far {}", camera.near, camera.far));
   // gluLookAt has no answer for these: there is no view direction, or no way to tell which way is up.
   const DVec3 forward = DVec3(camera.target) - DVec3(camera.eye);
   if (glm::length(forward) == 0.0)
@@ -49,7 +47,7 @@ Camera parse_camera(const JsonNode& node) {
 
 RenderSettings parse_settings(const JsonNode& node) {
   node.expect_object({"width", "height", "lighting", "shading", "backend", "ambient", "background", "local_viewer",
-                      "two_sided", "cull", "exposure", "output"},
+                      "two_sided", "cull", "exposure", "output", "shadows", "spp", "seed", "max_depth"},
                      "the settings");
   RenderSettings s;
   if (auto v = node.find("width")) s.width = static_cast<int>(v->integer_in(1, kMaxImageSide));
@@ -65,6 +63,11 @@ RenderSettings parse_settings(const JsonNode& node) {
   if (auto v = node.find("cull")) s.cull = *parse_cull_mode(v->one_of({"none", "back"}));
   if (auto v = node.find("exposure")) s.exposure = v->number_in(-64.0f, 64.0f);
   if (auto v = node.find("output")) s.output = *parse_output_encoding(v->one_of({"srgb", "linear"}));
+  // Keys this project adds to the format (never changing the meaning of the contract's own).
+  if (auto v = node.find("shadows")) s.shadows = v->boolean();
+  if (auto v = node.find("spp")) s.samples_per_pixel = static_cast<int>(v->integer_in(1, 1 << 20));
+  if (auto v = node.find("seed")) s.seed = static_cast<std::uint64_t>(v->integer_in(0, std::int64_t{1} << 53));
+  if (auto v = node.find("max_depth")) s.max_depth = static_cast<int>(v->integer_in(1, 1024));
   return s;
 }
 

@@ -7,8 +7,6 @@
 namespace shadelab::json {
 namespace {
 
-float parse_power(const JsonNode& node) { return node.number_in(0.0f, std::numeric_limits<float>::max()); }
-
 // A spot cone half-angle: [0, 90] degrees, or exactly 180 (no cone), as glLight accepts.
 float parse_cutoff(const JsonNode& node) {
   const float cutoff = node.number();
@@ -21,7 +19,7 @@ PointLight parse_point(const JsonNode& node) {
   node.expect_object({"type", "enabled", "position", "power", "color"}, "a point light");
   PointLight light;
   if (auto v = node.find("position")) light.position = v->vec3();
-  if (auto v = node.find("power")) light.power = parse_power(*v);
+  if (auto v = node.find("power")) light.power = v->non_negative();
   if (auto v = node.find("color")) light.color = v->color();
   return light;
 }
@@ -31,7 +29,7 @@ DirectionalLight parse_directional(const JsonNode& node) {
   DirectionalLight light;
   if (auto v = node.find("direction")) light.direction = v->direction();
   if (auto v = node.find("color")) light.color = v->color();
-  if (auto v = node.find("intensity")) light.intensity = parse_power(*v);
+  if (auto v = node.find("intensity")) light.intensity = v->non_negative();
   return light;
 }
 
@@ -41,7 +39,7 @@ SpotLight parse_spot(const JsonNode& node) {
   SpotLight light;
   if (auto v = node.find("position")) light.position = v->vec3();
   if (auto v = node.find("direction")) light.direction = v->direction();
-  if (auto v = node.find("power")) light.power = parse_power(*v);
+  if (auto v = node.find("power")) light.power = v->non_negative();
   if (auto v = node.find("color")) light.color = v->color();
   if (auto v = node.find("cutoff")) light.cutoff = parse_cutoff(*v);
   if (auto v = node.find("exponent")) light.exponent = v->number_in(0.0f, 10000.0f);

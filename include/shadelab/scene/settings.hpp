@@ -1,6 +1,7 @@
 // shadelab/scene/settings.hpp — how to render: a scene file's "settings", overridden by the CLI.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,6 +30,12 @@ struct RenderSettings {
   float exposure = 0.0f;
   OutputEncoding output = OutputEncoding::srgb;
   int threads = 0;           // 0 = all cores
+  // Shadows (off by default, as in OpenGL): shadow rays in the ray back end, shadow maps in the rasterizer.
+  bool shadows = false;
+  // The path tracer (backend path).
+  int samples_per_pixel = 64;
+  std::uint64_t seed = 1;
+  int max_depth = 8;         // path vertices after the camera; 1 = direct lighting only
 };
 
 // The largest image side a render accepts (absurd sizes are refused, not attempted).

@@ -1,0 +1,216 @@
+// src/scene/obj_loader.cpp — Wavefront .obj models with their .mtl materials (via tinyobjloader).
+//
+// tinyobj gives one index triple (position, uv, normal) per face corner; we weld equal triples into
+// one vertex and split the faces into one Mesh per material, since a Mesh carries one material.
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <tuple>
+
+#include <fmt/format.h>
+#include <tiny_obj_loader.h>
+
+#include "shadelab/core/error.hpp"
+#include "shadelab/scene/load.hpp"
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.find_first_not_of(" \t\r.") != std::string::npos) lines.push_back(line);
+  return lines;
+}
+
+// "line N" where tinyobj's message names one, for InputError's `where`.
+std::string line_of(const std::string& message) {
+  static const std::regex kLine(R"(line:? *([0-9]+))");
+  std::smatch m;
+  return std::regex_search(message, m, kLine) ? "line " + m[1].str() : std::string();
+}
+
+// The folder the .mtl lies in: tinyobj searches the .obj's folder for the `mtllib` name, which may
+// itself have folders in it; texture paths in the .mtl are relative to the .mtl.
+fs::path mtl_folder(const std::string& obj_path) {
+  const fs::path obj_dir = fs::path(obj_path).parent_path();
+  std::ifstream in(obj_path);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string keyword, name;
+    if (words >> keyword >> name && keyword == "mtllib") return (obj_dir / fs::path(name)).parent_path();
+  }
+  return obj_dir;
+}
+
+Vec3 mtl_color(const tinyobj::real_t c[3], const std::string& what, const std::string& material,
+               std::vector<std::string>& warnings, Vec3 fallback) {
+  const Vec3 v(c[0], c[1], c[2]);
+  if (!is_finite(v)) {
+    warnings.push_back(fmt::format("material \"{}\": {} is not finite; using the default", material, what));
+    return fallback;
+  }
+  return glm::max(v, Vec3(0.0f));
+}
+
+std::string texture_path(const fs::path& folder, const std::string& name) {
+  if (name.empty()) return {};
+  const fs::path p(name);
+  return (p.is_absolute() ? p : folder / p).lexically_normal().string();
+}
+
+Material convert_material(const tinyobj::material_t& m, const fs::path& folder, std::vector<std::string>& warnings) {
+  const SurfaceMaterial defaults;
+  Material material;
+  material.name = m.name;
+  SurfaceMaterial& s = material.front;
+  s.ambient = mtl_color(m.ambient, "Ka", m.name, warnings, defaults.ambient);
+  s.diffuse = mtl_color(m.diffuse, "Kd", m.name, warnings, defaults.diffuse);
+  s.specular = mtl_color(m.specular, "Ks", m.name, warnings, defaults.specular);
+  s.emission = mtl_color(m.emission, "Ke", m.name, warnings, defaults.emission);
+  s.shininess = std::isfinite(m.shininess) ? std::clamp(static_cast<float>(m.shininess), 0.0f, 10000.0f) : 0.0f;
+  s.diffuse_map = texture_path(folder, m.diffuse_texname);
+  s.bump_map = texture_path(folder, m.bump_texname);
+  if (!s.bump_map.empty() && std::isfinite(m.bump_texopt.bump_multiplier)) s.bump_scale = m.bump_texopt.bump_multiplier;
+  s.normal_map = texture_path(folder, m.normal_texname);
+  material.back = material.front;
+  return material;
+}
+
+// The faces of one material, welded as they arrive.
+struct MeshBuilder {
+  Mesh mesh;
+  std::map<std::tuple<int, int, int>, std::uint32_t> vertex_of;
+  std::vector<bool> has_normal;
+  bool any_uv = false;
+};
+
+}  // namespace
+
+ModelData load_model(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".gltf" || ext == ".glb" || ext == ".stl" || ext == ".ply")
+    throw InputError(path, "", fmt::format("the {} format is not supported yet (expected a .obj file)", ext));
+  if (ext != ".obj") throw InputError(path, "", "expected a model file (.obj)");
+  if (!fs::is_regular_file(path)) throw InputError(path, "", "model file not found");
+
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  config.mtl_search_path = fs::path(path).parent_path().string();
+  if (config.mtl_search_path.empty()) config.mtl_search_path = ".";
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(path, config)) {
+    const std::vector<std::string> errors = split_lines(reader.Error());
+    const std::string what = errors.empty() ? "cannot parse the file" : errors.front();
+    throw InputError(path, line_of(what), "invalid OBJ: " + what);
+  }
+
+  // tinyobj drops faces with indices out of range and only warns: for us that is a broken file.
+  for (const std::string& w : split_lines(reader.Warning()))
+    if (w.find("out of bounds") != std::string::npos || w.find("invalid vertex index") != std::string::npos)
+      throw InputError(path, line_of(w), "a face refers to a vertex that does not exist (expected valid indices)");
+
+  ModelData model;
+  // A missing or broken .mtl does not stop a model: tinyobj reports it and uses no material.
+  for (const std::string& w : split_lines(reader.Warning())) model.warnings.push_back(fmt::format("{}: {}", path, w));
+  for (const std::string& e : split_lines(reader.Error())) model.warnings.push_back(fmt::format("{}: {}", path, e));
+
+  const fs::path folder = mtl_folder(path);
+  for (const tinyobj::material_t& m : reader.GetMaterials()) model.materials.push_back(convert_material(m, folder, model.warnings));
+
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  const int position_count = static_cast<int>(attrib.vertices.size() / 3);
+  const int normal_count = static_cast<int>(attrib.normals.size() / 3);
+  const int uv_count = static_cast<int>(attrib.texcoords.size() / 2);
+  const int material_count = static_cast<int>(model.materials.size());
+
+  // Faces without a (known) material share one default material at index material_count.
+  std::map<int, MeshBuilder> builders;
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    std::size_t corner = 0;
+    for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+      const std::size_t n = shape.mesh.num_face_vertices[f];
+      if (n != 3) {  // triangulation is on, so only a degenerate face is left like this
+        corner += n;
+        continue;
+      }
+      int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
+      if (material < 0 || material >= material_count) material = material_count;
+      MeshBuilder& b = builders[material];
+      for (std::size_t k = 0; k < 3; ++k, ++corner) {
+        const tinyobj::index_t idx = shape.mesh.indices[corner];
+        if (idx.vertex_index < 0 || idx.vertex_index >= position_count)
+          throw InputError(path, "", fmt::format("face in \"{}\" refers to vertex {}, but the file has {} (expected valid indices)",
+                                                  shape.name, idx.vertex_index + 1, position_count));
+        if (idx.normal_index >= normal_count || idx.texcoord_index >= uv_count)
+          throw InputError(path, "", fmt::format("face in \"{}\" refers to a normal or texture coordinate the file does not have",
+                                                  shape.name));
+        const auto key = std::make_tuple(idx.vertex_index, idx.texcoord_index, idx.normal_index);
+        auto [it, inserted] = b.vertex_of.emplace(key, static_cast<std::uint32_t>(b.mesh.positions.size()));
+        if (inserted) {
+          const auto* p = &attrib.vertices[3 * static_cast<std::size_t>(idx.vertex_index)];
+          const Vec3 position(p[0], p[1], p[2]);
+          if (!is_finite(position))
+            throw InputError(path, "", fmt::format("vertex {} is not finite (expected finite coordinates)", idx.vertex_index + 1));
+          b.mesh.positions.push_back(position);
+          Vec3 normal(0.0f);
+          if (idx.normal_index >= 0) {
+            const auto* q = &attrib.normals[3 * static_cast<std::size_t>(idx.normal_index)];
+            normal = Vec3(q[0], q[1], q[2]);
+          }
+          const float length = glm::length(normal);
+          const bool usable = std::isfinite(length) && length > 0.0f;
+          b.mesh.normals.push_back(usable ? normal / length : Vec3(0.0f));
+          b.has_normal.push_back(usable);
+          Vec2 uv(0.0f);
+          if (idx.texcoord_index >= 0) {
+            const auto* t = &attrib.texcoords[2 * static_cast<std::size_t>(idx.texcoord_index)];
+            uv = Vec2(t[0], t[1]);
+            if (std::isfinite(uv.x) && std::isfinite(uv.y)) b.any_uv = true;
+            else uv = Vec2(0.0f);
+          }
+          b.mesh.uvs.push_back(uv);
+        }
+        b.mesh.indices.push_back(it->second);
+      }
+    }
+  }
+  if (builders.empty()) throw InputError(path, "", "the model has no triangles (expected faces: f lines)");
+
+  bool needs_default = false;
+  for (auto& [material, b] : builders) {
+    // Where the file gives no normals, smooth ones; where it does, its own.
+    if (std::find(b.has_normal.begin(), b.has_normal.end(), false) != b.has_normal.end()) {
+      const std::vector<Vec3> given = b.mesh.normals;
+      compute_smooth_normals(b.mesh);
+      for (std::size_t v = 0; v < given.size(); ++v)
+        if (b.has_normal[v]) b.mesh.normals[v] = given[v];
+    }
+    if (!b.any_uv) b.mesh.uvs.clear();
+    needs_default = needs_default || material == material_count;
+    model.meshes.push_back(std::move(b.mesh));
+    model.mesh_materials.push_back(static_cast<std::uint32_t>(material));
+  }
+  if (needs_default) {
+    Material m;
+    m.name = "default";
+    model.materials.push_back(std::move(m));
+  }
+  return model;
+}
+
+}  // namespace shadelab
