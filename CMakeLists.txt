@@ -38,14 +38,15 @@ shadelab_module(scene   PUBLIC_DEPS shadelab_core shadelab_image
                         PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt)
 shadelab_module(shading PUBLIC_DEPS shadelab_core shadelab_scene shadelab_image)
 shadelab_module(raster  PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
-shadelab_module(render  PUBLIC_DEPS shadelab_core shadelab_image shadelab_scene shadelab_raster)
+shadelab_module(ray     PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
+shadelab_module(render  PUBLIC_DEPS shadelab_core shadelab_image shadelab_scene shadelab_raster shadelab_ray)
 shadelab_module(tools   PUBLIC_DEPS shadelab_render PRIVATE_DEPS PkgConfig::STB)
 
 # The whole library as one target, for users of the installed package.
 add_library(shadelab INTERFACE)
 add_library(shadelab::shadelab ALIAS shadelab)
 target_link_libraries(shadelab INTERFACE shadelab_core shadelab_image shadelab_scene shadelab_shading
-                                         shadelab_raster shadelab_render shadelab_tools)
+                                         shadelab_raster shadelab_ray shadelab_render shadelab_tools)
 
 add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp)
 set_target_properties(shadelab_cli PROPERTIES OUTPUT_NAME shadelab)

@@ -12,7 +12,7 @@ target_compile_definitions(shadelab_test_support PUBLIC
   SHADELAB_BINARY="$<TARGET_FILE:shadelab_cli>")
 
 # One test program per module folder (tests mirror src/).
-foreach(module core image scene shading raster render cli tools)
+foreach(module core image scene shading raster ray render cli tools)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(test_sources)
     set(target shadelab_tests_${module})
@@ -39,3 +39,7 @@ if(OSMESA_FOUND)
 else()
   message(STATUS "OSMesa not found: the OpenGL reference tests are not built")
 endif()
+
+# The installed package works for another project: find_package(shadelab) and shadelab::shadelab.
+add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -51,6 +51,10 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.local_viewer) s.local_viewer = *o.local_viewer;
   if (o.two_sided) s.two_sided = *o.two_sided;
   if (o.exposure) s.exposure = *o.exposure;
+  if (o.shadows) s.shadows = *o.shadows;
+  if (o.samples_per_pixel) s.samples_per_pixel = *o.samples_per_pixel;
+  if (o.seed) s.seed = *o.seed;
+  if (o.max_depth) s.max_depth = *o.max_depth;
 }
 
 int render_command(const RenderOptions& options) {

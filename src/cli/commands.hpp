@@ -5,6 +5,7 @@
 // 0 success, 2 bad input (one line on stderr), 1 an internal error.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -20,7 +21,9 @@ namespace shadelab::cli {
 
 // A command line's settings: each one given overrides the scene's own.
 struct SettingsOverrides {
-  std::optional<int> width, height, threads;
+  std::optional<int> width, height, threads, samples_per_pixel, max_depth;
+  std::optional<std::uint64_t> seed;
+  std::optional<bool> shadows;
   std::optional<std::string> lighting, shading, backend, cull, encoding;
   std::optional<Vec3> ambient, background;
   std::optional<bool> local_viewer, two_sided;

@@ -1,7 +1,9 @@
 // cli/main.cpp — the `shadelab` command: argument parsing only; the work is in commands.cpp.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "shadelab/scene/settings.hpp"
@@ -16,13 +18,33 @@ CLI::Option* optional_option(CLI::App& app, const std::string& name, std::option
   return app.add_option_function<T>(name, [&target](const T& v) { target = v; }, help);
 }
 
+// Rejects NaN and infinity, which CLI11's Range lets through (every comparison with NaN is false).
+const CLI::Validator kFinite(
+    [](std::string& text) {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v)) return std::string();
+      } catch (const std::exception&) {
+      }
+      return "'" + text + "' is not a finite number";
+    },
+    "NUMBER");
+
 CLI::Option* optional_vec3(CLI::App& app, const std::string& name, std::optional<shadelab::Vec3>& target,
                            const std::string& help) {
   return app
       .add_option_function<std::vector<float>>(
           name, [&target](const std::vector<float>& v) { target = shadelab::Vec3(v[0], v[1], v[2]); }, help)
       ->expected(3)
+      ->check(kFinite)
       ->type_name("R G B");
+}
+
+bool known_command(const CLI::App& app, const std::string& name) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == name) return true;
+  return false;
 }
 
 void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
@@ -33,7 +55,7 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
       ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl"}));
   optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-  optional_option(app, "--backend", s.backend, "renderer: raster (ray and path come later)")
+  optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster) or path (path-traced reference)")
       ->check(CLI::IsMember({"raster", "ray", "path"}));
   optional_option(app, "--cull", s.cull, "face culling: none, back")->check(CLI::IsMember({"none", "back"}));
   optional_option(app, "--encoding", s.encoding, "output encoding: srgb (for display) or linear")
@@ -45,8 +67,14 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
   app.add_flag_function("--two-sided,!--one-sided", [&s](std::int64_t n) { s.two_sided = n > 0; },
                         "light back faces with the flipped normal and the back material");
   optional_option(app, "--exposure", s.exposure, "exposure in stops (values scaled by 2^EV)")
-      ->check(CLI::Range(-64.0f, 64.0f));
+      ->check(kFinite & CLI::Range(-64.0f, 64.0f));
   optional_option(app, "--threads", s.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  app.add_flag_function("--shadows,!--no-shadows", [&s](std::int64_t n) { s.shadows = n > 0; },
+                        "cast shadows (shadow rays / shadow maps); off by default, as in OpenGL");
+  optional_option(app, "--spp", s.samples_per_pixel, "path tracer: samples per pixel")->check(CLI::Range(1, 1 << 20));
+  optional_option(app, "--seed", s.seed, "path tracer: random seed (the same seed gives the same image)");
+  optional_option(app, "--max-depth", s.max_depth, "path tracer: path length (1 = direct light only)")
+      ->check(CLI::Range(1, 1024));
 }
 
 }  // namespace
@@ -78,6 +106,12 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("scenes", "list the built-in scenes");
 
+  // CLI11 would call a misspelt command a missing one; name it instead.
+  if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
+    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet or scenes (see shadelab --help)\n",
+                 argv[1]);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,161 @@
+// The real `shadelab` binary: its commands, its output files, and every kind of bad input
+// (one clear line on stderr, exit code 2, and no output file written or clobbered).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "shadelab/image/io.hpp"
+#include "support/support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using shadelab::test::quote;
+using shadelab::test::run_shadelab;
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+int line_count(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n + (!s.empty() && s.back() != '\n');
+}
+
+// A failure: exit code 2, exactly one line of output, and that line mentions `needle`.
+void expect_clean_failure(const shadelab::test::CommandResult& r, const std::string& needle) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(line_count(r.output), 1) << r.output;
+  EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.output;
+}
+
+TEST(Cli, HelpAndVersion) {
+  const auto help = run_shadelab("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* word : {"render", "scenes", "sheet"}) EXPECT_NE(help.output.find(word), std::string::npos) << word;
+  const auto render_help = run_shadelab("render --help");
+  EXPECT_EQ(render_help.exit_code, 0);
+  for (const char* flag : {"--width", "--height", "--lighting", "--shading", "--backend", "--threads"})
+    EXPECT_NE(render_help.output.find(flag), std::string::npos) << flag;
+  const auto version = run_shadelab("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.output.find("shadelab 0."), std::string::npos) << version.output;
+}
+
+TEST(Cli, ScenesListsTheBuiltIns) {
+  const auto r = run_shadelab("scenes");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* name : {"showcase", "cornell", "spheres"}) EXPECT_NE(r.output.find(name), std::string::npos) << name;
+}
+
+TEST(Cli, RenderWithoutASceneRendersTheShowcase) {
+  const fs::path out = shadelab::test::output_dir() / "default.png";
+  const auto r = run_shadelab("render -o " + quote(out.string()) + " --width 64 --height 48");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(out.string()), std::string::npos) << "says where it wrote: " << r.output;
+  const shadelab::Image image = shadelab::read_image(out.string());
+  EXPECT_EQ(image.width, 64);
+  EXPECT_EQ(image.height, 48);
+  float brightest = 0;
+  for (const auto& p : image.pixels) brightest = std::max(brightest, shadelab::max_component(p));
+  EXPECT_GT(brightest, 0.2f) << "the showcase is lit";
+}
+
+TEST(Cli, EveryModelCombinationAndFormat) {
+  const fs::path dir = shadelab::test::output_dir();
+  for (const char* lighting : {"lambert", "phong", "blinn-phong", "gl"})
+    for (const char* shading : {"flat", "gouraud", "phong"}) {
+      const fs::path out = dir / (std::string(lighting) + "-" + shading + ".ppm");
+      const auto r = run_shadelab("render spheres -q --width 40 --height 30 --lighting " + std::string(lighting) +
+                                  " --shading " + shading + " -o " + quote(out.string()));
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+      EXPECT_TRUE(r.output.empty()) << "-q prints nothing: " << r.output;
+      EXPECT_EQ(shadelab::read_image(out.string()).width, 40);
+    }
+  for (const char* ext : {"png", "ppm", "pfm", "exr"}) {
+    const fs::path out = dir / (std::string("cornell.") + ext);
+    ASSERT_EQ(run_shadelab("render cornell -q --width 32 --height 24 -o " + quote(out.string())).exit_code, 0) << ext;
+    EXPECT_TRUE(fs::exists(out)) << ext;
+  }
+}
+
+TEST(Cli, ThreadCountDoesNotChangeTheImage) {
+  const fs::path dir = shadelab::test::output_dir();
+  std::string first;
+  for (int threads : {1, 2, 5}) {
+    const fs::path out = dir / ("t" + std::to_string(threads) + ".pfm");
+    ASSERT_EQ(run_shadelab("render showcase -q --width 97 --height 61 --threads " + std::to_string(threads) + " -o " +
+                           quote(out.string()))
+                  .exit_code,
+              0);
+    const std::string bytes = read_bytes(out);
+    if (first.empty()) first = bytes;
+    EXPECT_EQ(bytes, first) << "threads=" << threads;
+  }
+}
+
+TEST(Cli, BadFlagsAndValues) {
+  const std::string out = quote((shadelab::test::output_dir() / "x.png").string());
+  expect_clean_failure(run_shadelab("render -o " + out + " --bogus"), "--bogus");
+  expect_clean_failure(run_shadelab("render -o " + out + " --width 0"), "--width");
+  expect_clean_failure(run_shadelab("render -o " + out + " --width abc"), "abc");
+  expect_clean_failure(run_shadelab("render -o " + out + " --width 1000000"), "--width");
+  expect_clean_failure(run_shadelab("render -o " + out + " --lighting toon"), "toon");
+  expect_clean_failure(run_shadelab("render -o " + out + " --shading smooth"), "smooth");
+  expect_clean_failure(run_shadelab("render -o " + out + " --threads -1"), "--threads");
+  expect_clean_failure(run_shadelab("render -o " + out + " --ambient 1 2"), "--ambient");
+  expect_clean_failure(run_shadelab("render -o " + out + " --exposure nan"), "--exposure");
+  expect_clean_failure(run_shadelab("render showcase"), "-o");
+  expect_clean_failure(run_shadelab("frobnicate"), "frobnicate");
+  expect_clean_failure(run_shadelab(""), "subcommand");
+  EXPECT_FALSE(fs::exists(shadelab::test::output_dir() / "x.png"));
+}
+
+TEST(Cli, BadInputFilesNameTheFileAndThePlace) {
+  const fs::path dir = shadelab::test::output_dir();
+  const std::string out = quote((dir / "x.png").string());
+  expect_clean_failure(run_shadelab("render no-such-scene.json -o " + out), "no-such-scene.json");
+  expect_clean_failure(run_shadelab("render nosuchbuiltin -o " + out), "nosuchbuiltin");
+  write_text(dir / "syntax.json", "{\n  \"camera\": {\n    \"eye\": [0, 1,, 5]\n  }\n}\n");
+  expect_clean_failure(run_shadelab("render " + quote((dir / "syntax.json").string()) + " -o " + out), "line 3");
+  write_text(dir / "typo.json", R"({"lights": [{"type": "point", "positon": [0, 1, 0]}]})");
+  expect_clean_failure(run_shadelab("render " + quote((dir / "typo.json").string()) + " -o " + out),
+                       "lights[0].positon");
+  write_text(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  expect_clean_failure(run_shadelab("render " + quote((dir / "bad.obj").string()) + " -o " + out), "bad.obj");
+  expect_clean_failure(run_shadelab("render showcase -o " + quote((dir / "x.bmpx").string())), ".bmpx");
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST(Cli, AFailedRenderNeverClobbersAnExistingFile) {
+  const fs::path dir = shadelab::test::output_dir();
+  const fs::path out = dir / "keep.png";
+  write_text(out, "precious");
+  write_text(dir / "broken.json", R"({"settings": {"width": -3}})");
+  const auto r = run_shadelab("render " + quote((dir / "broken.json").string()) + " -o " + quote(out.string()));
+  expect_clean_failure(r, "settings.width");
+  EXPECT_EQ(read_bytes(out), "precious");
+  // Writing into a folder that does not exist fails cleanly too.
+  expect_clean_failure(run_shadelab("render showcase --width 8 --height 8 -o " + quote((dir / "nope/x.png").string())),
+                       "nope");
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << entry.path();
+}
+
+TEST(Cli, SheetRendersAGrid) {
+  const fs::path out = shadelab::test::output_dir() / "sheet.png";
+  const auto r = run_shadelab("sheet spheres --cell-width 40 --cell-height 30 -o " + quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const shadelab::Image sheet = shadelab::read_image(out.string());
+  EXPECT_EQ(sheet.width, 3 * 40);
+  EXPECT_EQ(sheet.height, 3 * (30 + 20));
+}
+
+}  // namespace

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# cmake --install into a temporary prefix, then build and run a consumer with find_package(shadelab).
+set -euo pipefail
+build_dir=$1
+source_dir=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
+test -x "$work/prefix/bin/shadelab"
+test -f "$work/prefix/include/shadelab/render/render.hpp"
+cmake -S "$source_dir/consumer" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/build" >/dev/null
+"$work/build/consumer"
+"$work/prefix/bin/shadelab" --version
