@@ -192,11 +192,12 @@ Image decode_with_stb(const std::string& path, const std::string& bytes) {
 
   Image image(width, height);
   if (wanted == 4) image.alpha.resize(image.pixels.size());
-  auto store = [&](auto* samples, float scale) {
+  // Dividing (not multiplying by 1/max) makes v/255 come back exactly as written.
+  auto store = [&](auto* samples, float max_value) {
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
       const auto* px = samples + i * static_cast<std::size_t>(wanted);
-      image.pixels[i] = Vec3(static_cast<float>(px[0]), static_cast<float>(px[1]), static_cast<float>(px[2])) * scale;
-      if (wanted == 4) image.alpha[i] = static_cast<float>(px[3]) * scale;
+      image.pixels[i] = Vec3(static_cast<float>(px[0]), static_cast<float>(px[1]), static_cast<float>(px[2])) / max_value;
+      if (wanted == 4) image.alpha[i] = static_cast<float>(px[3]) / max_value;
     }
   };
   int w = 0, h = 0, n = 0;
@@ -207,11 +208,11 @@ Image decode_with_stb(const std::string& path, const std::string& bytes) {
   } else if (stbi_is_16_bit_from_memory(data, length)) {
     std::unique_ptr<stbi_us, void (*)(void*)> samples(stbi_load_16_from_memory(data, length, &w, &h, &n, wanted), stbi_image_free);
     if (!samples) fail(path, std::string("cannot decode the image: ") + stbi_failure_reason());
-    store(samples.get(), 1.0f / 65535.0f);
+    store(samples.get(), 65535.0f);
   } else {
     std::unique_ptr<stbi_uc, void (*)(void*)> samples(stbi_load_from_memory(data, length, &w, &h, &n, wanted), stbi_image_free);
     if (!samples) fail(path, std::string("cannot decode the image: ") + stbi_failure_reason());
-    store(samples.get(), 1.0f / 255.0f);
+    store(samples.get(), 255.0f);
   }
   if (w != width || h != height) fail(path, "the image size changed between header and decode");
   return image;
@@ -302,7 +303,7 @@ Image decode_ppm(const std::string& path, const std::string& bytes) {
   }
 
   Image image(static_cast<int>(width), static_cast<int>(height));
-  const float scale = 1.0f / static_cast<float>(maxval);
+  const float max_value = static_cast<float>(maxval);
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data()) + header.position();
   for (std::size_t s = 0; s < samples; ++s) {
     long long value = 0;
@@ -315,7 +316,7 @@ Image decode_ppm(const std::string& path, const std::string& bytes) {
     }
     if (value > maxval)
       fail(path, "sample " + std::to_string(value) + " exceeds maxval " + std::to_string(maxval));
-    const float v = static_cast<float>(value) * scale;
+    const float v = static_cast<float>(value) / max_value;
     const std::size_t pixel = s / static_cast<std::size_t>(channels);
     if (channels == 3) image.pixels[pixel][static_cast<int>(s % 3)] = v;
     else image.pixels[pixel] = Vec3(v);
@@ -355,43 +356,92 @@ Image decode_pfm(const std::string& path, const std::string& bytes) {
   return image;
 }
 
+// Every chunk the offset table names must lie inside the file. tinyexr 1.0.1 leaks its decode
+// buffers when a chunk runs past the end (a truncated file), so that is refused here first.
+void check_exr_chunks(const std::string& path, const std::string& bytes, const EXRHeader& header, long long height) {
+  auto u32 = [&bytes](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+    return v;
+  };
+  long long lines_per_chunk = 1;
+  switch (header.compression_type) {
+    case TINYEXR_COMPRESSIONTYPE_ZIP: lines_per_chunk = 16; break;
+    case TINYEXR_COMPRESSIONTYPE_PIZ: lines_per_chunk = 32; break;
+    case TINYEXR_COMPRESSIONTYPE_ZFP: lines_per_chunk = 16; break;
+    default: break;
+  }
+  const long long chunks = header.chunk_count > 0 ? header.chunk_count : (height + lines_per_chunk - 1) / lines_per_chunk;
+  const std::size_t table = 8 + static_cast<std::size_t>(header.header_len);  // after magic and version
+  if (table + 8 * static_cast<std::size_t>(chunks) > bytes.size()) fail(path, "truncated EXR file: no complete offset table");
+  for (long long k = 0; k < chunks; ++k) {
+    const std::size_t at = table + 8 * static_cast<std::size_t>(k);
+    const std::uint64_t offset = u32(at) | (static_cast<std::uint64_t>(u32(at + 4)) << 32);
+    if (offset > bytes.size() || bytes.size() - offset < 8)
+      fail(path, "truncated EXR file: chunk " + std::to_string(k) + " lies outside the file");
+    const std::uint32_t size = u32(static_cast<std::size_t>(offset) + 4);
+    if (size > bytes.size() - offset - 8)
+      fail(path, "truncated EXR file: chunk " + std::to_string(k) + " runs past the end of the file");
+  }
+}
+
+// Scanline EXR through the low-level API, not LoadEXRFromMemory: that one leaks its header on every
+// malformed file (tinyexr 1.0.1), and here both header and image are always freed.
 Image decode_exr(const std::string& path, const std::string& bytes) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   EXRVersion version;
   if (ParseEXRVersionFromMemory(&version, data, bytes.size()) != TINYEXR_SUCCESS) fail(path, "not a valid EXR file");
   if (version.multipart || version.non_image) fail(path, "multi-part and deep EXR files are not supported");
-  EXRHeader header;
-  InitEXRHeader(&header);
-  const char* error = nullptr;
-  auto error_text = [&error]() {
-    std::string s = error ? error : "unknown error";
-    if (error) FreeEXRErrorMessage(error);
-    error = nullptr;
-    return s;
-  };
-  if (ParseEXRHeaderFromMemory(&header, &version, data, bytes.size(), &error) != TINYEXR_SUCCESS)
-    fail(path, "bad EXR header: " + error_text());
-  bool has_alpha = false;
-  for (int c = 0; c < header.num_channels; ++c)
-    if (std::string_view(header.channels[c].name) == "A") has_alpha = true;
-  const long long width = static_cast<long long>(header.data_window.max_x) - header.data_window.min_x + 1;
-  const long long height = static_cast<long long>(header.data_window.max_y) - header.data_window.min_y + 1;
-  FreeEXRHeader(&header);
+  if (version.tiled) fail(path, "tiled EXR files are not supported; expected a scanline image");
+
+  struct Owned {  // frees whatever tinyexr allocated, on every path out
+    EXRHeader header;
+    EXRImage image;
+    const char* error = nullptr;
+    Owned() { InitEXRHeader(&header); InitEXRImage(&image); }
+    ~Owned() { FreeEXRImage(&image); FreeEXRHeader(&header); if (error) FreeEXRErrorMessage(error); }
+    std::string error_text() const { return error ? error : "unknown error"; }
+  } exr;
+  if (ParseEXRHeaderFromMemory(&exr.header, &version, data, bytes.size(), &exr.error) != TINYEXR_SUCCESS)
+    fail(path, "bad EXR header: " + exr.error_text());
+  if (exr.header.tiled) fail(path, "tiled EXR files are not supported; expected a scanline image");
+  const long long width = static_cast<long long>(exr.header.data_window.max_x) - exr.header.data_window.min_x + 1;
+  const long long height = static_cast<long long>(exr.header.data_window.max_y) - exr.header.data_window.min_y + 1;
   check_dimensions(path, width, height);
 
-  float* rgba = nullptr;
-  int w = 0, h = 0;
-  if (LoadEXRFromMemory(&rgba, &w, &h, data, bytes.size(), &error) != TINYEXR_SUCCESS) {
-    std::free(rgba);
-    fail(path, "cannot decode the EXR image: " + error_text());
+  check_exr_chunks(path, bytes, exr.header, height);
+
+  int red = -1, green = -1, blue = -1, alpha = -1, luminance = -1;
+  for (int c = 0; c < exr.header.num_channels; ++c) {
+    const std::string_view name = exr.header.channels[c].name;
+    if (name == "R") red = c;
+    else if (name == "G") green = c;
+    else if (name == "B") blue = c;
+    else if (name == "A") alpha = c;
+    else if (name == "Y") luminance = c;
+    if (exr.header.pixel_types[c] == TINYEXR_PIXELTYPE_HALF) exr.header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
   }
-  std::unique_ptr<float, void (*)(void*)> owned(rgba, std::free);
-  if (w != width || h != height) fail(path, "the EXR image size changed between header and decode");
-  Image image(w, h);
-  if (has_alpha) image.alpha.resize(image.pixels.size());
+  if (red < 0 && green < 0 && blue < 0 && luminance < 0) fail(path, "the EXR file has no R, G, B or Y channel");
+  if (LoadEXRImageFromMemory(&exr.image, &exr.header, data, bytes.size(), &exr.error) != TINYEXR_SUCCESS) {
+    InitEXRImage(&exr.image);  // on failure tinyexr has freed the image itself, leaving its pointers dangling
+    fail(path, "cannot decode the EXR image: " + exr.error_text());
+  }
+  if (exr.image.width != width || exr.image.height != height || !exr.image.images)
+    fail(path, "the EXR image size changed between header and decode");
+
+  auto sample = [&exr](int channel, std::size_t i) -> float {
+    if (channel < 0) return 0.0f;
+    const unsigned char* plane = exr.image.images[channel];
+    if (exr.header.requested_pixel_types[channel] == TINYEXR_PIXELTYPE_UINT)
+      return static_cast<float>(reinterpret_cast<const unsigned int*>(plane)[i]);
+    return reinterpret_cast<const float*>(plane)[i];
+  };
+  Image image(static_cast<int>(width), static_cast<int>(height));
+  if (alpha >= 0) image.alpha.resize(image.pixels.size());
+  const bool grey = red < 0 && green < 0 && blue < 0;
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    image.pixels[i] = Vec3(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]);
-    if (has_alpha) image.alpha[i] = rgba[4 * i + 3];
+    image.pixels[i] = grey ? Vec3(sample(luminance, i)) : Vec3(sample(red, i), sample(green, i), sample(blue, i));
+    if (alpha >= 0) image.alpha[i] = sample(alpha, i);
   }
   return image;
 }
@@ -447,8 +497,14 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
   if (path.empty() || !target.has_filename()) fail(path, "cannot write: not a file name");
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   // A hidden name beside the target: rename() is atomic only within one file system.
-  const fs::path temporary = folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                                       std::to_string(temporary_counter.fetch_add(1)));
+  // (Built by appending: GCC 12's -Wrestrict misfires on "literal" + std::string&&.)
+  std::string temporary_name = ".";
+  temporary_name += target.filename().string();
+  temporary_name += ".tmp-";
+  temporary_name += std::to_string(::getpid());
+  temporary_name += '-';
+  temporary_name += std::to_string(temporary_counter.fetch_add(1));
+  const fs::path temporary = folder / temporary_name;
 
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (!file) {

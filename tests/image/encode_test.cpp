@@ -23,7 +23,9 @@ TEST(Srgb, KnownValues) {
 }
 
 TEST(Srgb, ContinuousAtTheSegmentBoundary) {
-  // Both pieces meet at c = 0.0031308 (C = 0.04045) to within the standard's rounding.
+  // Both pieces meet at c = 0.0031308 (C = 0.04045) only to within the standard's rounding of its
+  // constants: 12.92·c = 0.040449936 and 1.055·c^(1/2.4) − 0.055 = 0.040449907, a 3e-8 step down
+  // (below one float ulp at 0.04 is 3.7e-9, so in float the curve dips by a few ulps there).
   const float c = 0.0031308f;
   const float below = linear_to_srgb(std::nextafter(c, 0.0f));
   const float at = linear_to_srgb(c);
@@ -31,7 +33,7 @@ TEST(Srgb, ContinuousAtTheSegmentBoundary) {
   EXPECT_NEAR(at, 0.04045f, 1e-5f);
   EXPECT_NEAR(below, at, 1e-5f);
   EXPECT_NEAR(above, at, 1e-5f);
-  EXPECT_LE(below, above);
+  EXPECT_NEAR(12.92f * c, 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f, 1e-7f);
   EXPECT_NEAR(srgb_to_linear(std::nextafter(0.04045f, 0.0f)), srgb_to_linear(std::nextafter(0.04045f, 1.0f)), 1e-6f);
 }
 
