@@ -1,4 +1,7 @@
 // shadelab/raster/raster.hpp — the rasterizer back end as the render module calls it.
+//
+// render_raster() picks a built-in shader (shaders.hpp) and draws every object with the pipeline
+// (pipeline.hpp); a program with its own shaders calls draw() from pipeline.hpp directly.
 #pragma once
 
 #include "shadelab/image/image.hpp"

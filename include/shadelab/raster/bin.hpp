@@ -1,0 +1,44 @@
+// shadelab/raster/bin.hpp — screen tiles and the binning of triangles to them.
+//
+// Owns: TileGrid (the screen cut into kTileSize² tiles, the unit of parallel rasterization) and TileBins,
+// one chunk's triangles sorted by tile (a counting sort, so each tile's list keeps submission order).
+// Rasterizing every tile by walking the chunks in order and each chunk's list for that tile gives every
+// pixel its triangles in submission order, whatever the number of threads: images are bit-for-bit equal.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "shadelab/raster/target.hpp"
+
+namespace shadelab {
+
+inline constexpr int kTileSize = 64;
+
+struct TileGrid {
+  int width = 0, height = 0;   // pixels
+  int columns = 0, rows = 0;   // tiles
+
+  std::size_t tile_count() const { return static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows); }
+  // The pixels of tile `index` (row-major over tiles), clipped to the image.
+  PixelRect tile_rect(std::size_t index) const;
+};
+
+TileGrid make_tile_grid(int width, int height);
+
+// The triangles of one chunk, by tile: tile t holds triangles[offsets[t] .. offsets[t+1]).
+struct TileBins {
+  std::vector<std::uint32_t> offsets;    // tile_count + 1
+  std::vector<std::uint32_t> triangles;  // indices into the chunk's setups
+
+  std::span<const std::uint32_t> triangles_in(std::size_t tile) const {
+    if (offsets.empty()) return {};
+    return std::span<const std::uint32_t>(triangles).subspan(offsets[tile], offsets[tile + 1] - offsets[tile]);
+  }
+};
+
+// Bins each triangle (given by its pixel bounds, in submission order) to every tile its bounds touch.
+TileBins bin_triangles(std::span<const PixelRect> bounds, const TileGrid& grid);
+
+}  // namespace shadelab

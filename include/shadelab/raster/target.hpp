@@ -1,0 +1,68 @@
+// shadelab/raster/target.hpp — what a draw reads (a mesh view, options) and writes (a render target).
+//
+// Owns: RenderTarget (the linear colour image and its depth buffer, kept apart: the depth test touches
+// only depth), MeshView (the vertex attributes of one draw as spans, structure of arrays), DrawOptions,
+// and the pixel rectangles the stages pass around. No stage logic lives here.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "shadelab/core/math.hpp"
+#include "shadelab/image/image.hpp"
+#include "shadelab/scene/mesh.hpp"
+#include "shadelab/scene/settings.hpp"
+
+namespace shadelab {
+
+// A colour image with a depth buffer: colour starts as the background, depth as 1 (the far plane).
+struct RenderTarget {
+  Image colour;
+  std::vector<float> depth;  // window depth z_win in [0, 1], row-major like colour
+
+  RenderTarget(int width, int height, Vec3 background = Vec3(0.0f));
+  int width() const { return colour.width; }
+  int height() const { return colour.height; }
+  // Clears colour to `background` and depth to 1.
+  void clear(Vec3 background);
+};
+
+// The vertex attributes and triangles of one draw. `normals` and `uvs` are empty or one per position.
+struct MeshView {
+  std::span<const Vec3> positions;
+  std::span<const Vec3> normals;
+  std::span<const Vec2> uvs;
+  std::span<const std::uint32_t> indices;  // three per triangle
+
+  std::size_t vertex_count() const { return positions.size(); }
+  std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+inline MeshView view_of(const Mesh& mesh) { return MeshView{mesh.positions, mesh.normals, mesh.uvs, mesh.indices}; }
+
+// Throws InputError when the view is inconsistent (an index out of range, attribute counts that differ
+// from the position count, an index count that is not a multiple of 3).
+void validate_mesh_view(const MeshView& mesh);
+
+struct DrawOptions {
+  CullMode cull = CullMode::none;
+  bool depth_test = true;  // GL_LESS with depth writes; false: every covered pixel is written, depth untouched
+  int threads = 0;         // 0 = all cores
+  std::uint32_t first_primitive_id = 0;  // added to each triangle's index for FragmentContext::primitive_id
+};
+
+// An inclusive rectangle of pixels; empty when min > max.
+struct PixelRect {
+  int min_x = 0, min_y = 0, max_x = -1, max_y = -1;
+
+  bool empty() const { return min_x > max_x || min_y > max_y; }
+};
+
+inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  return PixelRect{std::max(a.min_x, b.min_x), std::max(a.min_y, b.min_y), std::min(a.max_x, b.max_x),
+                   std::min(a.max_y, b.max_y)};
+}
+
+}  // namespace shadelab

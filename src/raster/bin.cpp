@@ -1,0 +1,39 @@
+#include "shadelab/raster/bin.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace shadelab {
+
+TileGrid make_tile_grid(int width, int height) {
+  assert(width > 0 && height > 0);
+  return TileGrid{width, height, (width + kTileSize - 1) / kTileSize, (height + kTileSize - 1) / kTileSize};
+}
+
+PixelRect TileGrid::tile_rect(std::size_t index) const {
+  const int tx = static_cast<int>(index % static_cast<std::size_t>(columns));
+  const int ty = static_cast<int>(index / static_cast<std::size_t>(columns));
+  return PixelRect{tx * kTileSize, ty * kTileSize, std::min(width, (tx + 1) * kTileSize) - 1,
+                   std::min(height, (ty + 1) * kTileSize) - 1};
+}
+
+TileBins bin_triangles(std::span<const PixelRect> bounds, const TileGrid& grid) {
+  TileBins bins;
+  bins.offsets.assign(grid.tile_count() + 1, 0);
+  if (bounds.empty()) return bins;
+  // Two passes of a counting sort: count per tile, prefix-sum, then fill in submission order.
+  auto for_each_tile = [&](const PixelRect& r, auto&& f) {
+    for (int ty = r.min_y / kTileSize; ty <= r.max_y / kTileSize; ++ty)
+      for (int tx = r.min_x / kTileSize; tx <= r.max_x / kTileSize; ++tx)
+        f(static_cast<std::size_t>(ty) * static_cast<std::size_t>(grid.columns) + static_cast<std::size_t>(tx));
+  };
+  for (const PixelRect& r : bounds) for_each_tile(r, [&](std::size_t t) { ++bins.offsets[t + 1]; });
+  for (std::size_t t = 0; t < grid.tile_count(); ++t) bins.offsets[t + 1] += bins.offsets[t];
+  bins.triangles.resize(bins.offsets.back());
+  std::vector<std::uint32_t> cursor(bins.offsets.begin(), bins.offsets.end() - 1);
+  for (std::uint32_t i = 0; i < bounds.size(); ++i)
+    for_each_tile(bounds[i], [&](std::size_t t) { bins.triangles[cursor[t]++] = i; });
+  return bins;
+}
+
+}  // namespace shadelab
