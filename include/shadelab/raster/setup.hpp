@@ -170,11 +170,21 @@ std::optional<TriangleSetup<S>> setup_triangle(const Viewport& viewport, std::ar
     e.step_y = dx * kSubpixelScale;
   }
 
-  // Planes through the snapped positions, so interpolation agrees with coverage.
+  // Planes through the exact (unsnapped) window positions: snapping moves a vertex by up to 1/512 pixel,
+  // which would shift every interpolated value (a world position by ~1e-4 of a pixel's footprint); the
+  // exact planes put each pixel's values where the ray through its centre meets the triangle. Only a
+  // sliver whose exact area is far below its snapped one (snapping fattened it) keeps the snapped planes,
+  // so the gradients stay bounded.
   const double scale = static_cast<double>(kSubpixelScale);
-  const std::array<double, 3> x{sx[0] / scale, sx[1] / scale, sx[2] / scale};
-  const std::array<double, 3> y{sy[0] / scale, sy[1] / scale, sy[2] / scale};
-  const double area_pixels = static_cast<double>(area) / (scale * scale);
+  const double snapped_area = static_cast<double>(area) / (scale * scale);
+  std::array<double, 3> x{window[0].x, window[1].x, window[2].x};
+  std::array<double, 3> y{window[0].y, window[1].y, window[2].y};
+  double area_pixels = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  if (!(area_pixels > 0.5 * snapped_area)) {
+    x = {sx[0] / scale, sx[1] / scale, sx[2] / scale};
+    y = {sy[0] / scale, sy[1] / scale, sy[2] / scale};
+    area_pixels = snapped_area;
+  }
   setup.z = detail::plane_through(x, y, area_pixels, window[0].z, window[1].z, window[2].z);
   setup.inv_w = detail::plane_through(x, y, area_pixels, window[0].inv_w, window[1].inv_w, window[2].inv_w);
   for (int i = 0; i < ShaderTraits<S>::smooth; ++i) {
