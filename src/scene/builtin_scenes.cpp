@@ -3,8 +3,9 @@
 //
 // Light powers follow the radiometric models: a point light of flux Φ at distance d gives radiance
 // L = (ρd/π)·cosθ·Φ/(4πd²) on a diffuse surface, so Φ ≈ L·4π²d²/ρd for the L we want (about 0.5–0.8
-// on the main subjects, well exposed in sRGB). The gl model reads the same lights without the 1/π
-// and renders brighter; that is the legacy model, as expected.
+// on the main subjects, well exposed in sRGB). The specular lobe is on the diffuse lobe's scale
+// (ρs·(N·H)^n·E/π, see shading/lighting.hpp), so shiny materials carry ρs near 1. The gl model
+// reads the same lights in the same units and differs only by its clamp.
 #include <array>
 
 #include <fmt/format.h>
@@ -60,9 +61,9 @@ Scene base_scene(const char* name) {
 Scene make_showcase() {
   Scene scene = base_scene("showcase");
   // Gold after the classic OpenGL material tables; red plastic; a satin blue; a matte floor.
-  const auto gold = add_material(scene, "gold", Vec3(0.75f, 0.61f, 0.23f), Vec3(0.63f, 0.56f, 0.37f), 51.2f);
-  const auto plastic = add_material(scene, "red plastic", Vec3(0.70f, 0.08f, 0.06f), Vec3(0.6f), 80.0f);
-  const auto satin = add_material(scene, "blue satin", Vec3(0.15f, 0.30f, 0.70f), Vec3(0.25f), 16.0f);
+  const auto gold = add_material(scene, "gold", Vec3(0.75f, 0.61f, 0.23f), Vec3(1.0f, 0.89f, 0.59f), 51.2f);
+  const auto plastic = add_material(scene, "red plastic", Vec3(0.70f, 0.08f, 0.06f), Vec3(1.0f), 80.0f);
+  const auto satin = add_material(scene, "blue satin", Vec3(0.15f, 0.30f, 0.70f), Vec3(0.5f), 16.0f);
   const auto floor = add_material(scene, "floor", Vec3(0.35f), Vec3(0.05f), 8.0f);
 
   // The floor reaches far back toward the horizon, and is finely divided so that Gouraud shading
@@ -141,12 +142,12 @@ Scene make_spheres() {
   constexpr std::array<float, 6> kShininess{5.0f, 10.0f, 25.0f, 50.0f, 100.0f, 200.0f};
   for (std::size_t i = 0; i < kShininess.size(); ++i) {
     const std::string name = fmt::format("shininess {}", kShininess[i]);
-    const auto material = add_material(scene, name.c_str(), Vec3(0.1f, 0.25f, 0.7f), Vec3(0.4f), kShininess[i], 0.4f);
+    const auto material = add_material(scene, name.c_str(), Vec3(0.1f, 0.25f, 0.7f), Vec3(1.0f), kShininess[i], 0.4f);
     const float x = -2.5f + static_cast<float>(i);
     add_object(scene, make_sphere(0.4f, 12, 6), material, translate(Vec3(x, 0.55f, 0.0f)));
     add_object(scene, make_sphere(0.4f, 96, 48), material, translate(Vec3(x, -0.55f, 0.0f)));
   }
-  // d² ≈ 34 m² to the rows: radiance ≈ 0.7 in the blue channel (ρd = 0.7); highlights ρs·E ≈ 1.2.
+  // d² ≈ 34 m² to the rows, E/π ≈ 0.97: radiance ≈ 0.68 in the blue channel (ρd = 0.7), highlights add ρs·E/π ≈ 1.
   add_point_light(scene, Vec3(0.0f, 3.0f, 5.0f), 1300.0f, Vec3(1.0f));
 
   scene.camera.eye = Vec3(0.0f, 0.3f, 6.6f);

@@ -7,12 +7,14 @@
 namespace shadelab {
 namespace {
 
+// A radiometric light's irradiance E becomes the OpenGL light colour E/π (see lighting.hpp).
+constexpr float kInvPi = 1.0f / kPi;
 constexpr float kInvFourPi = 1.0f / (4.0f * kPi);
 
 ShadingLight from(const PointLight& p) {
   ShadingLight s;
   s.position = Vec4(p.position, 1.0f);
-  s.diffuse = s.specular = p.power * kInvFourPi * p.color;  // I = Φ/4π
+  s.diffuse = s.specular = p.power * kInvFourPi * kInvPi * p.color;  // I/π with I = Φ/4π
   s.attenuation = Vec3(0.0f, 0.0f, 1.0f);                   // inverse-square law
   return s;
 }
@@ -20,7 +22,7 @@ ShadingLight from(const PointLight& p) {
 ShadingLight from(const DirectionalLight& d) {
   ShadingLight s;
   s.position = Vec4(-glm::normalize(d.direction), 0.0f);  // toward the light
-  s.diffuse = s.specular = d.intensity * d.color;
+  s.diffuse = s.specular = d.intensity * kInvPi * d.color;
   return s;
 }
 
@@ -103,14 +105,12 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
 
   // Le + ρa·A
   Vec3 colour = m.emission + m.ambient * context.global_ambient;
-  // The radiometric models divide the diffuse reflectance by π (a Lambertian BRDF); gl does not.
-  const Vec3 diffuse_reflectance = gl ? m.diffuse : m.diffuse / kPi;
 
   for (const ShadingLight& light : context.lights) {
     const LightIncidence in = light_incidence(light, position);
     if (in.scale == 0.0f) continue;
     const float n_dot_l = glm::dot(n, in.to_light);
-    Vec3 term = m.ambient * light.ambient + lambert_cosine(n, in.to_light) * diffuse_reflectance * light.diffuse;
+    Vec3 term = m.ambient * light.ambient + lambert_cosine(n, in.to_light) * m.diffuse * light.diffuse;
     if (n_dot_l > 0.0f) {  // f = 0 where N·L ≤ 0
       float specular = 0.0f;
       switch (context.model) {

@@ -38,9 +38,10 @@ Image make_comparison_sheet(const Scene& scene, const RenderSettings& settings, 
       const int ox = c * cell_w, oy = r * (cell_h + label_h) + label_h;
       for (int y = 0; y < cell_h; ++y)
         for (int x = 0; x < cell_w; ++x) sheet.at(ox + x, oy + y) = image.at(x, y);
-      const std::string label = std::string(to_string(cell.lighting)) + " lighting, " +
-                                std::string(to_string(cell.shading)) + " shading";
-      draw_label(sheet, ox + 6, oy - label_h + 3, label.c_str(), 2, Vec3(1.0f));
+      const std::string label = std::string(to_string(cell.lighting)) + " / " + std::string(to_string(cell.shading));
+      // Twice the font's size where the label fits the cell (about 12 pixels a character), else its own size.
+      const int scale = static_cast<int>(label.size()) * 12 + 12 <= cell_w && label_h >= 18 ? 2 : 1;
+      draw_label(sheet, ox + 6, oy - label_h + (label_h - 7 * scale) / 2, label.c_str(), scale, Vec3(1.0f));
     }
   }
   return sheet;

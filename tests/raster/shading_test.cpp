@@ -104,7 +104,7 @@ TEST(RenderRaster, PhongShadingShowsTheHighlightGouraudMissesIt) {
 }
 
 // The lecture's vertex and pixel shader, written out as a user would, without shade(): Blinn-Phong with
-// L = (ρd/π)·max(N·L, 0)·I/d² + ρs·(N·H)^32·I/d² (where N·L > 0), I = Φ/4π.
+// L = (ρd/π)·max(N·L, 0)·I/d² + (ρs/π)·(N·H)^32·I/d² (where N·L > 0), I = Φ/4π.
 struct LectureBlinnPhongShader {
   static constexpr int varying_count = 6;  // world position, world normal
   Mat4 model_view_projection;
@@ -129,7 +129,7 @@ struct LectureBlinnPhongShader {
     const float n_dot_l = glm::dot(n, l);
     const Vec3 irradiance_scale = light_intensity / d2;
     Vec3 colour = diffuse / kPi * std::max(n_dot_l, 0.0f) * irradiance_scale;
-    if (n_dot_l > 0.0f) colour += specular * std::pow(std::max(glm::dot(n, h), 0.0f), 32.0f) * irradiance_scale;
+    if (n_dot_l > 0.0f) colour += specular / kPi * std::pow(std::max(glm::dot(n, h), 0.0f), 32.0f) * irradiance_scale;
     return colour;
   }
 };

@@ -75,7 +75,7 @@ TEST(Lambert, DisabledLightsAreLeftOut) {
 }
 
 TEST(Phong, ReflectionVectorSpecular) {
-  // Light at (−1, 1, 0)/√2·d, eye on the mirror direction: R·V = 1, so the specular is ρs·I/d².
+  // Light at (−1, 1, 0)/√2·d, eye on the mirror direction: R·V = 1, so the specular is ρs·I/(πd²).
   const float d = 3.0f;
   const Vec3 light_pos = d * glm::normalize(Vec3(-1, 1, 0));
   Fixture f(LightingModel::phong, {point(light_pos, 200.0f)});
@@ -85,12 +85,12 @@ TEST(Phong, ReflectionVectorSpecular) {
   const float irradiance_normal = 200.0f / (4 * kPiF * d * d);  // Φ/(4πd²)
   const float cos_theta = std::sqrt(0.5f);
   const Vec3 diffuse = Vec3(0.8f, 0.5f, 0.25f) / kPiF * cos_theta * irradiance_normal;
-  expect_rel(f.at(Vec3(0), Vec3(0, 1, 0)), diffuse + Vec3(0.5f) * irradiance_normal);
+  expect_rel(f.at(Vec3(0), Vec3(0, 1, 0)), diffuse + Vec3(0.5f) * irradiance_normal / kPiF);
   // Move the eye 30 degrees off the mirror direction: R·V = cos 30°, specular ∝ cos(30°)^10.
   // The eye at 45° + 30° = 75° from +Y on the mirror side.
   f.context.eye = 5.0f * Vec3(std::sin(kPiF / 4 + kPiF / 6), std::cos(kPiF / 4 + kPiF / 6), 0);
   const float rv = std::cos(kPiF / 6);
-  expect_rel(f.at(Vec3(0), Vec3(0, 1, 0)), diffuse + Vec3(0.5f) * std::pow(rv, 10.0f) * irradiance_normal, 1e-4f);
+  expect_rel(f.at(Vec3(0), Vec3(0, 1, 0)), diffuse + Vec3(0.5f) * std::pow(rv, 10.0f) * irradiance_normal / kPiF, 1e-4f);
 }
 
 TEST(BlinnPhong, HalfVectorSpecular) {
@@ -100,7 +100,7 @@ TEST(BlinnPhong, HalfVectorSpecular) {
   f.material.front.shininess = 8.0f;
   f.context.eye = 4.0f * Vec3(std::sin(kPiF / 3), std::cos(kPiF / 3), 0);
   const float e = 100.0f / (4 * kPiF * 4);
-  const Vec3 expected = Vec3(0.8f, 0.5f, 0.25f) / kPiF * e + Vec3(std::pow(std::cos(kPiF / 6), 8.0f)) * e;
+  const Vec3 expected = Vec3(0.8f, 0.5f, 0.25f) / kPiF * e + Vec3(std::pow(std::cos(kPiF / 6), 8.0f)) * e / kPiF;
   expect_rel(f.at(Vec3(0), Vec3(0, 1, 0)), expected, 1e-5f);
 }
 
@@ -196,6 +196,34 @@ TEST(GlModel, SpotLightConeAndExponent) {
   expect_rel(f.at(Vec3(std::tan(35.0f * kPiF / 180), 0, 0), n), Vec3(0.0f));
 }
 
+TEST(Models, GlIsBlinnPhongClampedWithOpenGlsViewer) {
+  // The same light and material under both: equal below 1 with the local viewer; gl clamps above 1.
+  GlLight l = gl_light();
+  l.position = Vec4(1, 3, 2, 1);
+  l.attenuation = Vec3(1.0f, 0.2f, 0.05f);
+  for (LightingModel model : {LightingModel::gl, LightingModel::blinn_phong}) {
+    Fixture f(model, {Light{l}});
+    f.context.local_viewer = true;
+    f.material.front.specular = Vec3(0.4f);
+    f.material.front.shininess = 12.0f;
+    const Vec3 c = f.at(Vec3(0.2f, 0, 0.1f), glm::normalize(Vec3(0.1f, 1, 0)));
+    static Vec3 first = c;
+    expect_rel(c, first);
+    EXPECT_LT(max_component(c), 1.0f);
+  }
+}
+
+TEST(Models, AGlLightGivesTheSameDiffuseUnderLambert) {
+  // A legacy light of diffuse colour 1 straight above: ρd under both models.
+  GlLight l = gl_light();
+  l.ambient = Vec3(0.0f);
+  l.position = Vec4(0, 1, 0, 0);
+  Fixture gl(LightingModel::gl, {Light{l}});
+  Fixture lambert(LightingModel::lambert, {Light{l}});
+  expect_rel(gl.at(Vec3(0), Vec3(0, 1, 0)), Vec3(0.8f, 0.5f, 0.25f) * Vec3(1.0f, 0.8f, 0.6f));
+  expect_rel(lambert.at(Vec3(0), Vec3(0, 1, 0)), gl.at(Vec3(0), Vec3(0, 1, 0)));
+}
+
 TEST(GlModel, ColourIsClampedToOne) {
   GlLight l = gl_light();
   l.position = Vec4(0, 1, 0, 0);
@@ -226,14 +254,14 @@ TEST(GlModel, TwoSidedUsesTheBackMaterialAndFlippedNormal) {
 TEST(SceneLights, PointSpotAndDirectionalMapToGlParameters) {
   const ShadingLight p = to_shading_light(Light{PointLight{Vec3(1, 2, 3), 4 * kPiF, Vec3(0.5f)}});
   EXPECT_EQ(p.position, Vec4(1, 2, 3, 1));
-  expect_rel(p.diffuse, Vec3(0.5f));  // I = Φ/4π
+  expect_rel(p.diffuse, Vec3(0.5f / kPiF));  // I/π, I = Φ/4π
   EXPECT_EQ(p.attenuation, Vec3(0, 0, 1));
   const ShadingLight s = to_shading_light(Light{SpotLight{Vec3(0), Vec3(0, -2, 0), 100.0f, Vec3(1.0f), 60.0f, 3.0f}});
   EXPECT_NEAR(s.spot_cos_cutoff, 0.5f, 1e-6f);
   EXPECT_EQ(s.spot_direction, Vec3(0, -1, 0));
   const ShadingLight d = to_shading_light(Light{DirectionalLight{Vec3(0, 0, -3), Vec3(1.0f), 2.0f}});
   EXPECT_EQ(d.position, Vec4(0, 0, 1, 0));  // toward the light
-  EXPECT_EQ(d.diffuse, Vec3(2.0f));
+  expect_rel(d.diffuse, Vec3(2.0f / kPiF));  // E/π
 }
 
 }  // namespace

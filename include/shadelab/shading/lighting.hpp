@@ -4,19 +4,22 @@
 // Each term is a small pure function under its formula. Lighting happens in world space (the view
 // transform is rigid, so every dot product equals its eye-space value).
 //
-// Every scene light is first brought to one form, ShadingLight, which is glLight's parameter set:
-//   point  Φ: positional, diffuse = specular = Φ·color/4π (the radiant intensity I), attenuation 1/d²
+// Every scene light is first brought to one form, ShadingLight: glLight's parameter set, in OpenGL's
+// colour units, where a light colour c lights a surface facing it with radiance ρ·c. A radiometric
+// light of irradiance E (at normal incidence) is therefore the colour E/π:
+//   point  Φ: positional, diffuse = specular = I/π with I = Φ·color/4π, attenuation 1/d²
 //   spot   Φ: as point, with the cone (cutoff, exponent)
-//   directional E: w = 0, diffuse = specular = E·color
+//   directional E: w = 0, diffuse = specular = E·color/π
 //   gl: as given.
-// The models then read the same numbers:
-//   lambert      L = Le + ρa·A + Σ att·spot·(ρa·a_l + (ρd/π)·max(N·L,0)·d_l)
-//   phong        lambert + Σ att·spot·f·ρs·max(R·V,0)^n·s_l           (Phong 1975)
-//   blinn-phong  lambert + Σ att·spot·f·ρs·max(N·H,0)^n·s_l           (Blinn 1977)
-//   gl           Le + ρa·A + Σ att·spot·(ρa·a_l + max(N·L,0)·ρd·d_l + f·max(N·H,0)^n·ρs·s_l),
-//                clamped to [0,1]                                      (OpenGL 2.1 §2.14.1)
-// with f = 1 where N·L > 0 and 0 elsewhere. For a point light att·d_l = Φ/(4πd²), so lambert is the
-// lecture's L = (ρd/π) cosθ Φ/(4πd²).
+// All four models then evaluate one sum; they differ only in the specular term and in the clamp:
+//   L = Le + ρa·A + Σ att·spot·(ρa·a_l + ρd·max(N·L,0)·d_l + f·ρs·S·s_l)
+//   lambert      S = 0                         — for a point light ρd·cosθ·Φ/(4π²d²) = (ρd/π) cosθ Φ/(4πd²)
+//   phong        S = max(R·V, 0)^n             (Phong 1975)
+//   blinn-phong  S = max(N·H, 0)^n             (Blinn 1977)
+//   gl           S = max(N·H, 0)^n, and L clamped to [0,1]; V = eye-space +Z without the local viewer
+//                                              (OpenGL 2.1 §2.14.1)
+// with f = 1 where N·L > 0 and 0 elsewhere. So `gl` is `blinn-phong` with OpenGL's clamp and viewer
+// conventions, and a legacy OpenGL light (diffuse 1) gives the same picture under every model.
 #pragma once
 
 #include <span>
