@@ -57,10 +57,24 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.max_depth) s.max_depth = *o.max_depth;
 }
 
+void apply_view(const ViewOptions& view, Scene& scene) {
+  const std::size_t triangles = scene.triangle_count();
+  if (view.max_triangles && triangles > *view.max_triangles)
+    throw InputError(scene.name, "", fmt::format("{} triangles is over the budget of --max-triangles {}", triangles,
+                                                 *view.max_triangles));
+  if (view.orthographic && !scene.camera.orthographic()) {
+    // The orthographic view volume as tall as the perspective one where it meets the target.
+    Camera& c = scene.camera;
+    c.height = 2.0f * glm::length(c.target - c.eye) * std::tan(radians(c.fov_y) * 0.5f);
+    c.projection_type = Projection::orthographic;
+  }
+}
+
 int render_command(const RenderOptions& options) {
   check_output_path(options.output);
   const auto start = std::chrono::steady_clock::now();
   Scene scene = load_any(options.scene);
+  apply_view(options.view, scene);
   RenderSettings settings = scene.settings;
   apply_overrides(options.settings, settings);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());

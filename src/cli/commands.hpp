@@ -15,6 +15,7 @@
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/core/math.hpp"
+#include "shadelab/scene/scene.hpp"
 #include "shadelab/scene/settings.hpp"
 
 namespace shadelab::cli {
@@ -33,10 +34,19 @@ struct SettingsOverrides {
 // Applies `overrides` to `settings`; throws InputError naming the flag for a bad value.
 void apply_overrides(const SettingsOverrides& overrides, RenderSettings& settings);
 
+// How to look at and budget a scene: applied after loading, before rendering.
+struct ViewOptions {
+  bool orthographic = false;               // keep the view, switch to glOrtho with the same framing
+  std::optional<std::size_t> max_triangles;  // refuse scenes larger than this
+};
+// Applies `view` to a loaded scene; throws InputError when the scene is over budget.
+void apply_view(const ViewOptions& view, Scene& scene);
+
 struct RenderOptions {
   std::string scene = "showcase";
   std::string output;
   SettingsOverrides settings;
+  ViewOptions view;
   bool quiet = false;
 };
 int render_command(const RenderOptions& options);

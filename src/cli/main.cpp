@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
   render_cmd->add_option("scene", render.scene, "a .json scene file, an .obj model, or a built-in name (default: showcase)");
   render_cmd->add_option("-o,--out", render.output, "output image: .png, .ppm, .pfm or .exr")->required();
   render_cmd->add_flag("-q,--quiet", render.quiet, "print nothing on success");
+  render_cmd->add_flag("--ortho", render.view.orthographic, "orthographic camera with the same framing");
+  optional_option(*render_cmd, "--max-triangles", render.view.max_triangles,
+                  "refuse scenes with more triangles than this (a size budget)");
   add_settings_flags(*render_cmd, render.settings);
 
   shadelab::cli::SheetOptions sheet;

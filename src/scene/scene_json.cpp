@@ -22,8 +22,12 @@ namespace {
 constexpr float kMaxShininess = 10000.0f;
 
 Camera parse_camera(const JsonNode& node) {
-  node.expect_object({"eye", "target", "up", "fov_y", "near", "far"}, "the camera");
+  node.expect_object({"eye", "target", "up", "fov_y", "near", "far", "projection", "height"}, "the camera");
   Camera camera;
+  if (auto v = node.find("projection"))
+    camera.projection_type = v->one_of({"perspective", "orthographic"}) == "orthographic" ? Projection::orthographic
+                                                                                          : Projection::perspective;
+  if (auto v = node.find("height")) camera.height = v->positive();
   if (auto v = node.find("eye")) camera.eye = v->vec3();
   if (auto v = node.find("target")) camera.target = v->vec3();
   if (auto v = node.find("up")) camera.up = v->direction();

@@ -75,6 +75,7 @@ ShadingContext make_shading_context(const Scene& scene, const RenderSettings& se
   const Vec3 back = scene.camera.eye - scene.camera.target;
   c.infinite_view = glm::length(back) > 0.0f ? glm::normalize(back) : Vec3(0.0f, 0.0f, 1.0f);
   c.local_viewer = settings.local_viewer;
+  c.orthographic = scene.camera.orthographic();
   c.two_sided = settings.two_sided;
   return c;
 }
@@ -98,7 +99,7 @@ LightIncidence light_incidence(const ShadingLight& light, Vec3 p) {
 
 Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceMaterial& m) {
   const bool gl = context.model == LightingModel::gl;
-  const bool true_view = !gl || context.local_viewer;
+  const bool true_view = (!gl || context.local_viewer) && !context.orthographic;
   const Vec3 to_eye = context.eye - position;
   const float eye_distance = glm::length(to_eye);
   const Vec3 v = true_view && eye_distance > 0.0f ? to_eye / eye_distance : context.infinite_view;

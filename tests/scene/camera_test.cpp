@@ -34,4 +34,25 @@ TEST(Camera, RaysProjectBackToTheirPixel) {
     }
 }
 
+TEST(Camera, OrthographicRaysAreParallelAndProjectBack) {
+  Camera c;
+  c.projection_type = Projection::orthographic;
+  c.eye = Vec3(2, 3, 4);
+  c.target = Vec3(0, 0, 0);
+  c.height = 3.0f;
+  const int w = 40, h = 20;
+  const Mat4 clip = c.projection(2.0f) * c.view();
+  for (float wx : {0.5f, 20.0f, 39.5f})
+    for (float wy : {0.5f, 10.0f, 19.5f}) {
+      const Ray r = camera_ray(c, w, h, wx, wy);
+      EXPECT_NEAR(glm::dot(r.direction, c.forward()), 1.0f, 1e-6f);
+      const Vec3 ndc = transform_point(clip, r.at(2.0f));
+      EXPECT_NEAR((ndc.x + 1) * 0.5f * w, wx, 1e-3f);
+      EXPECT_NEAR((1 - ndc.y) * 0.5f * h, wy, 1e-3f);
+    }
+  // The view volume is `height` tall: the top and bottom rows are height/2 from the axis.
+  const Ray top = camera_ray(c, w, h, 20.0f, 0.0f);
+  EXPECT_NEAR(glm::length(top.origin - c.eye), 1.5f, 1e-5f);
+}
+
 }  // namespace

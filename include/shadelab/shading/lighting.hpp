@@ -57,6 +57,7 @@ struct ShadingContext {
   Vec3 eye{0.0f};            // the camera position, world space
   Vec3 infinite_view{0.0f, 0.0f, 1.0f};  // eye-space +Z in world space: normalize(eye − target)
   bool local_viewer = false; // read by the gl model only; the others always use the true view vector
+  bool orthographic = false; // an orthographic camera's eye is at infinity: V = infinite_view everywhere
   bool two_sided = false;
 };
 
