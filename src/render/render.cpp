@@ -4,6 +4,8 @@
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/raster/raster.hpp"
+#include "shadelab/ray/path_tracer.hpp"
+#include "shadelab/ray/ray_caster.hpp"
 
 namespace shadelab {
 
@@ -21,10 +23,8 @@ Image render(const Scene& scene, const RenderSettings& settings) {
   validate_settings(settings);
   switch (settings.backend) {
     case Backend::raster: return render_raster(scene, settings);
-    case Backend::ray:
-    case Backend::path:
-      throw InputError({}, "settings.backend",
-                       "the '" + std::string(to_string(settings.backend)) + "' back end is not available yet; use 'raster'");
+    case Backend::ray: return render_ray(scene, settings);
+    case Backend::path: return render_path(scene, settings).image;
   }
   return {};
 }

@@ -1,0 +1,58 @@
+// shadelab/ray/world.hpp — every triangle of every object, in world space, ready to trace.
+//
+// Owns: flattening a Scene's objects (mesh × model matrix) into one world-space triangle list with
+// per-vertex world normals and per-triangle material and normals, plus the BVH over it. Must not
+// touch: the Scene itself (read only) or shading.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "shadelab/ray/bvh.hpp"
+#include "shadelab/scene/scene.hpp"
+
+namespace shadelab {
+
+struct WorldGeometry {
+  // Per vertex (objects' vertices appended in object order).
+  std::vector<Vec3> positions;  // model matrix applied
+  std::vector<Vec3> normals;    // normal matrix applied, renormalised
+  // Per triangle.
+  std::vector<std::uint32_t> indices;            // three per triangle, into positions
+  std::vector<std::uint32_t> triangle_material;  // index into Scene::materials
+  std::vector<std::uint32_t> triangle_object;    // index into Scene::objects
+  // The unit normal of the world-space winding: it decides facing, so a mirrored object's triangles
+  // (negative determinant) turn into back faces exactly as their clockwise screen winding does in the
+  // rasterizer. Zero for a degenerate triangle.
+  std::vector<Vec3> geometric_normals;
+  // The model-space face normal through the normal matrix: the flat-shading normal. Equal to the
+  // geometric normal except on mirrored objects, where it keeps pointing outward like the vertex normals.
+  std::vector<Vec3> flat_normals;
+  Bvh bvh;  // over the triangles in this order (its ids index the arrays above)
+  float scale = 1.0f;  // the largest absolute world coordinate (at least 1e-3): for ray offsets
+
+  std::size_t triangle_count() const { return triangle_material.size(); }
+  std::uint32_t vertex(std::size_t t, int k) const { return indices[3 * t + static_cast<std::size_t>(k)]; }
+  // The interpolated world position b0·p0 + b1·p1 + b2·p2.
+  Vec3 position_at(std::size_t t, Vec3 b) const {
+    return b.x * positions[vertex(t, 0)] + b.y * positions[vertex(t, 1)] + b.z * positions[vertex(t, 2)];
+  }
+  // The interpolated vertex normal, renormalised (Phong shading's normal).
+  Vec3 normal_at(std::size_t t, Vec3 b) const;
+  // The triangle's area, ½|e1 × e2|.
+  float area(std::size_t t) const;
+};
+
+// Transforms every object to world space and builds the BVH (on `threads` threads, 0 = all).
+WorldGeometry build_world_geometry(const Scene& scene, int threads = 0);
+
+// A point just off a surface, for a ray leaving it toward `direction`: offset along the geometric
+// normal ng to the side the ray leaves on, by a distance proportional to the magnitude of the
+// coordinates (the rounding error of the hit point grows with them) — no acne, and far too small to
+// leak through any real gap.
+Vec3 offset_ray_origin(Vec3 p, Vec3 ng, Vec3 direction, float magnitude);
+
+// The magnitude a hit's offset is scaled by: the largest coordinate of the hit and its triangle.
+float hit_magnitude(const WorldGeometry& world, std::size_t t, Vec3 p);
+
+}  // namespace shadelab

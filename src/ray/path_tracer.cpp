@@ -1,0 +1,310 @@
+// src/ray/path_tracer.cpp — unbiased path tracing with next-event estimation and MIS.
+//
+// Owns: the path loop, the BRDF (Lambert + normalised Phong), light and emitter sampling, the
+// progressive accumulation. Must not touch: the local lighting models, the rasterizer, encoding.
+// (The radiometric conventions are stated in path_tracer.hpp.)
+#include "shadelab/ray/path_tracer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "shadelab/core/parallel.hpp"
+#include "shadelab/ray/ray_caster.hpp"
+#include "shadelab/ray/world.hpp"
+#include "sampling.hpp"
+
+namespace shadelab {
+namespace {
+
+constexpr int kTileSize = 16;
+constexpr int kRouletteDepth = 3;  // Russian roulette from the fourth path vertex on
+constexpr int kMaxPassSamples = 8;  // samples per pass, so the time-based callback can come often
+
+float luminance(Vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+// One side of a material as the path tracer reads it.
+struct Brdf {
+  Vec3 diffuse{0.0f};   // ρd, scaled so that ρd + ρs ≤ 1 per channel
+  Vec3 specular{0.0f};  // ρs, likewise
+  float shininess = 0.0f;
+  Vec3 emission{0.0f};
+  float diffuse_probability = 1.0f;  // chance of sampling the diffuse lobe rather than the Phong lobe
+  bool scatters = false;
+};
+
+Brdf make_brdf(const SurfaceMaterial& m) {
+  Brdf b;
+  b.diffuse = glm::max(m.diffuse, Vec3(0.0f));
+  b.specular = glm::max(m.specular, Vec3(0.0f));
+  // Energy conservation: the lobes' albedos are at most ρd and ρs, so ρd + ρs ≤ 1 is enough.
+  for (int c = 0; c < 3; ++c) {
+    const float sum = b.diffuse[c] + b.specular[c];
+    if (sum > 1.0f) {
+      b.diffuse[c] /= sum;
+      b.specular[c] /= sum;
+    }
+  }
+  b.shininess = glm::max(m.shininess, 0.0f);
+  b.emission = m.emission;
+  const float d = b.diffuse.r + b.diffuse.g + b.diffuse.b, s = b.specular.r + b.specular.g + b.specular.b;
+  b.scatters = d + s > 0.0f;
+  b.diffuse_probability = b.scatters ? d / (d + s) : 1.0f;
+  return b;
+}
+
+// f(ωo, ωi) = ρd/π + ρs·(n+2)/(2π)·max(ωi·r, 0)^n, with r the mirror direction of ωo about n.
+Vec3 evaluate_brdf(const Brdf& b, Vec3 r, Vec3 wi) {
+  Vec3 f = b.diffuse * (1.0f / kPi);
+  if (b.specular != Vec3(0.0f)) {
+    const float cos_alpha = glm::dot(r, wi);
+    if (cos_alpha > 0.0f) f += b.specular * ((b.shininess + 2.0f) / (2.0f * kPi) * std::pow(cos_alpha, b.shininess));
+  }
+  return f;
+}
+
+// p(ωi) of the mixture: P(diffuse)·cosθ/π + P(Phong)·(n+1)/(2π)·max(ωi·r, 0)^n.
+float brdf_pdf(const Brdf& b, Vec3 n, Vec3 r, Vec3 wi) {
+  float pdf = b.diffuse_probability * glm::max(glm::dot(n, wi), 0.0f) / kPi;
+  if (b.diffuse_probability < 1.0f) {
+    const float cos_alpha = glm::dot(r, wi);
+    if (cos_alpha > 0.0f)
+      pdf += (1.0f - b.diffuse_probability) * (b.shininess + 1.0f) / (2.0f * kPi) * std::pow(cos_alpha, b.shininess);
+  }
+  return pdf;
+}
+
+struct PathTracer {
+  const Scene& scene;
+  const RenderSettings& settings;
+  WorldGeometry world;
+  std::vector<ShadingLight> lights;
+  std::vector<Brdf> front, back;  // per material; back = front without two_sided, but without emission
+  // Emissive triangles, chosen with probability ∝ area × luminance of their brighter side.
+  std::vector<std::uint32_t> emitters;
+  std::vector<float> emitter_cdf;
+  std::vector<float> emitter_area_pdf;  // per triangle: P(choose it)/area, 0 if it does not emit
+
+  PathTracer(const Scene& s, const RenderSettings& rs)
+      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(s.lights)) {
+    for (const Material& m : scene.materials) {
+      front.push_back(make_brdf(m.front));
+      back.push_back(make_brdf(settings.two_sided ? m.back : m.front));
+      // An area light emits from its front; from its back only with two_sided (the back material's Le).
+      if (!settings.two_sided) back.back().emission = Vec3(0.0f);
+    }
+    emitter_area_pdf.assign(world.triangle_count(), 0.0f);
+    double total = 0.0;
+    std::vector<double> weights;
+    for (std::size_t t = 0; t < world.triangle_count(); ++t) {
+      const std::uint32_t m = world.triangle_material[t];
+      const float le = glm::max(luminance(front[m].emission), luminance(back[m].emission));
+      const float area = world.area(t);
+      if (!(le > 0.0f) || !(area > 0.0f)) continue;
+      emitters.push_back(static_cast<std::uint32_t>(t));
+      weights.push_back(static_cast<double>(le) * area);
+      total += weights.back();
+    }
+    double running = 0.0;
+    for (std::size_t i = 0; i < emitters.size(); ++i) {
+      running += weights[i];
+      emitter_cdf.push_back(static_cast<float>(running / total));
+      emitter_area_pdf[emitters[i]] = static_cast<float>(weights[i] / total / world.area(emitters[i]));
+    }
+    if (!emitter_cdf.empty()) emitter_cdf.back() = 1.0f;
+  }
+
+  // Which side of triangle t a ray along `direction` sees: the side's BRDF, as shade() chooses it.
+  const Brdf& side_of(std::size_t t, Vec3 direction) const {
+    const bool back_face = glm::dot(world.geometric_normals[t], direction) > 0.0f;
+    const std::uint32_t m = world.triangle_material[t];
+    return back_face ? back[m] : front[m];
+  }
+
+  bool visible(Vec3 from, Vec3 to, Vec3 ng_from, Vec3 ng_to, float mag_from, float mag_to,
+               std::uint64_t& rays) const {
+    const Vec3 o = offset_ray_origin(from, ng_from, to - from, mag_from);
+    const Vec3 e = offset_ray_origin(to, ng_to, from - to, mag_to);
+    const Vec3 d = e - o;
+    const float distance = glm::length(d);
+    if (!(distance > 0.0f)) return true;
+    ++rays;
+    return !world.bvh.occluded(Ray{o, d / distance, 0.0f, distance});
+  }
+
+  // L(ray) by one path: β the throughput, emission added with MIS weights against emitter NEE.
+  Vec3 radiance(Ray ray, Rng& rng, std::uint64_t& rays) const {
+    Vec3 radiance(0.0f), beta(1.0f);
+    float previous_pdf = 0.0f;  // the BRDF pdf of the direction that brought us here
+    for (int depth = 0;; ++depth) {
+      ++rays;
+      const TriangleHit hit = world.bvh.intersect(ray);
+      if (!hit.found()) {
+        if (depth == 0) radiance += settings.background;
+        break;
+      }
+      const std::size_t t = hit.triangle;
+      const Vec3 wo = -ray.direction;
+      const Brdf& brdf = side_of(t, ray.direction);
+      const Vec3 p = world.position_at(t, hit.barycentric);
+      // Both normals on the side the ray came from (a mirrored object's vertex normals point the
+      // other way from its winding's, so orient the shading normal by the geometric one).
+      Vec3 ng = world.geometric_normals[t];
+      if (glm::dot(ng, wo) < 0.0f) ng = -ng;
+      Vec3 ns = settings.shading == ShadingModel::flat ? world.flat_normals[t] : world.normal_at(t, hit.barycentric);
+      if (glm::dot(ns, ng) < 0.0f) ns = -ns;
+
+      // Emission: seen by the camera in full; found by a BRDF sample, weighed against emitter NEE.
+      if (brdf.emission != Vec3(0.0f)) {
+        float weight = 1.0f;
+        if (depth > 0) {
+          const float cos_light = glm::dot(ng, wo);
+          const float light_pdf = emitter_area_pdf[t] * hit.t * hit.t / glm::max(cos_light, 1e-12f);
+          weight = power_heuristic(previous_pdf, light_pdf);
+        }
+        radiance += beta * brdf.emission * weight;
+      }
+      if (depth >= settings.max_depth || !brdf.scatters) break;
+
+      const Vec3 r = 2.0f * glm::dot(ns, wo) * ns - wo;  // mirror direction of ωo
+      const float magnitude = hit_magnitude(world, t, p);
+
+      // Next-event estimation, point-like lights: L += β·f·E·cosθ where unoccluded, with the irradiance
+      // at normal incidence E = π·d_l·att·spot (ShadingLight's colours are OpenGL units, E/π).
+      for (const ShadingLight& light : lights) {
+        const LightIncidence in = light_incidence(light, p);
+        if (in.scale == 0.0f) continue;
+        const float cos_theta = glm::dot(ns, in.to_light);
+        if (cos_theta <= 0.0f || glm::dot(ng, in.to_light) <= 0.0f) continue;
+        ++rays;
+        if (!light_visible(world, p, ng, magnitude, light)) continue;
+        radiance += beta * evaluate_brdf(brdf, r, in.to_light) * light.diffuse * (kPi * in.scale * cos_theta);
+      }
+
+      // Next-event estimation, emissive triangles: one point on one emitter, pdf converted to solid angle.
+      if (!emitters.empty()) {
+        const float u = rng.next_float();
+        const std::size_t i = static_cast<std::size_t>(
+            std::upper_bound(emitter_cdf.begin(), emitter_cdf.end(), u) - emitter_cdf.begin());
+        const std::uint32_t e = emitters[std::min(i, emitters.size() - 1)];
+        const Vec3 b = sample_triangle(rng.next_float(), rng.next_float());
+        const Vec3 q = world.position_at(e, b);
+        const Vec3 d = q - p;
+        const float dist2 = glm::dot(d, d);
+        if (dist2 > 0.0f) {
+          const Vec3 wi = d / std::sqrt(dist2);
+          const Vec3 ng_light = world.geometric_normals[e];
+          const float cos_light = std::abs(glm::dot(ng_light, wi));
+          const float cos_theta = glm::dot(ns, wi);
+          const Vec3 le = side_of(e, wi).emission;
+          if (cos_theta > 0.0f && glm::dot(ng, wi) > 0.0f && cos_light > 0.0f && le != Vec3(0.0f)) {
+            const float light_pdf = emitter_area_pdf[e] * dist2 / cos_light;
+            if (visible(p, q, ng, ng_light, magnitude, hit_magnitude(world, e, q), rays)) {
+              const float weight = power_heuristic(light_pdf, brdf_pdf(brdf, ns, r, wi));
+              radiance += beta * evaluate_brdf(brdf, r, wi) * le * (cos_theta * weight / light_pdf);
+            }
+          }
+        }
+      }
+
+      // Continue the path by sampling the BRDF mixture.
+      const float choose = rng.next_float();
+      const float u1 = rng.next_float(), u2 = rng.next_float();
+      const Vec3 wi = choose < brdf.diffuse_probability ? Frame(ns).to_world(sample_cosine_hemisphere(u1, u2))
+                                                        : Frame(r).to_world(sample_phong_lobe(brdf.shininess, u1, u2));
+      const float cos_theta = glm::dot(ns, wi);
+      if (cos_theta <= 0.0f || glm::dot(ng, wi) <= 0.0f) break;  // below the surface: absorbed
+      const float pdf = brdf_pdf(brdf, ns, r, wi);
+      if (!(pdf > 0.0f)) break;
+      beta *= evaluate_brdf(brdf, r, wi) * (cos_theta / pdf);
+      previous_pdf = pdf;
+
+      // Russian roulette: end weak paths with probability 1 − q and boost the survivors by 1/q.
+      if (depth >= kRouletteDepth) {
+        const float q = glm::min(max_component(beta), 0.95f);
+        if (rng.next_float() >= q) break;
+        beta /= q;
+      }
+      ray = Ray{offset_ray_origin(p, ng, wi, magnitude), wi};
+    }
+    return radiance;
+  }
+};
+
+}  // namespace
+
+PathResult render_path(const Scene& scene, const RenderSettings& settings, const PathProgress& progress,
+                       PathProgressOptions options) {
+  using Clock = std::chrono::steady_clock;
+  const auto build_start = Clock::now();
+  const PathTracer tracer(scene, settings);
+  const auto start = Clock::now();
+
+  PathResult result;
+  result.stats.build_seconds = std::chrono::duration<double>(start - build_start).count();
+  const int width = settings.width, height = settings.height;
+  const int tiles_x = (width + kTileSize - 1) / kTileSize;
+  const int tiles_y = (height + kTileSize - 1) / kTileSize;
+  const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
+  std::vector<DVec3> sum(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), DVec3(0.0));
+  std::vector<std::uint64_t> tile_rays(tile_count, 0);
+
+  auto average = [&](int samples) {
+    Image image(width, height, Vec3(0.0f));
+    if (samples == 0) return image;
+    for (std::size_t i = 0; i < sum.size(); ++i) image.pixels[i] = Vec3(sum[i] / static_cast<double>(samples));
+    return image;
+  };
+
+  const int total = std::max(0, settings.samples_per_pixel);
+  const int every = std::max(1, options.every_samples);
+  int done = 0, reported = 0;
+  auto last_report = Clock::now();
+  while (done < total) {
+    const int pass = std::min({total - done, kMaxPassSamples, every});
+    // Each pixel adds its samples in index order, so the sums do not depend on the thread count.
+    parallel_for(tile_count, settings.threads, [&](std::size_t tile) {
+      const int x0 = static_cast<int>(tile % static_cast<std::size_t>(tiles_x)) * kTileSize;
+      const int y0 = static_cast<int>(tile / static_cast<std::size_t>(tiles_x)) * kTileSize;
+      std::uint64_t rays = 0;
+      for (int y = y0; y < std::min(y0 + kTileSize, height); ++y)
+        for (int x = x0; x < std::min(x0 + kTileSize, width); ++x) {
+          const std::size_t pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+          for (int s = done; s < done + pass; ++s) {
+            Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
+            const float jx = rng.next_float(), jy = rng.next_float();
+            const Ray ray = camera_ray(scene.camera, width, height, static_cast<float>(x) + jx, static_cast<float>(y) + jy);
+            const Vec3 l = tracer.radiance(ray, rng, rays);
+            if (is_finite(l)) sum[pixel] += DVec3(l);  // a NaN or infinity would spoil the pixel for good
+          }
+        }
+      tile_rays[tile] += rays;
+    });
+    done += pass;
+    if (progress && done < total) {
+      const auto now = Clock::now();
+      const bool by_samples = done - reported >= every;
+      const bool by_time = options.every_seconds > 0.0 &&
+                           std::chrono::duration<double>(now - last_report).count() >= options.every_seconds;
+      if (by_samples || by_time) {
+        reported = done;
+        last_report = now;
+        if (!progress(average(done), done)) {
+          result.stats.stopped = true;
+          break;
+        }
+      }
+    }
+  }
+
+  result.stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  result.stats.samples_per_pixel = done;
+  for (std::uint64_t r : tile_rays) result.stats.rays += r;
+  result.stats.samples_per_second =
+      result.stats.seconds > 0.0 ? static_cast<double>(done) * static_cast<double>(sum.size()) / result.stats.seconds : 0.0;
+  result.image = average(done);
+  if (progress && !result.stats.stopped) progress(result.image, done);
+  return result;
+}
+
+}  // namespace shadelab
