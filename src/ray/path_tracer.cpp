@@ -86,7 +86,7 @@ struct PathTracer {
   std::vector<float> emitter_area_pdf;  // per triangle: P(choose it)/area, 0 if it does not emit
 
   PathTracer(const Scene& s, const RenderSettings& rs)
-      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(s.lights)) {
+      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(lights_for_global_illumination(s.lights))) {
     for (const Material& m : scene.materials) {
       front.push_back(make_brdf(m.front));
       back.push_back(make_brdf(settings.two_sided ? m.back : m.front));

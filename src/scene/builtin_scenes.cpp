@@ -90,7 +90,8 @@ Scene make_showcase() {
 }
 
 // The Cornell box, 2 m on a side, open toward +Z: white floor, ceiling and back wall, a red left and a
-// green right wall, a short and a tall block, lit by a point light under an emissive ceiling panel.
+// green right wall, a short and a tall block, lit by an emissive ceiling panel (and, for the local
+// models, a spot light with the panel's far field standing in for it).
 Scene make_cornell() {
   Scene scene = base_scene("cornell");
   // The reflectances of the measured Cornell box.
@@ -111,20 +112,25 @@ Scene make_cornell() {
   add_object(scene, make_cube(1.0f), block,
              translate(Vec3(-0.35f, 0.6f, -0.3f)) * rotate(17.0f, Vec3(0, 1, 0)) * scale(Vec3(0.6f, 1.2f, 0.6f)));  // tall
 
-  // The light: 80 W gives ≈ 0.4 on the floor's centre, 1.9 m below. The panel 2 cm under the ceiling
-  // is what a path tracer sees as the area light: radiance Le with π·A·Le = Φ (A = 0.25 m²).
+  // The ceiling light is a Lambertian panel 2 cm under the ceiling, radiance Le over A = 0.25 m²: its
+  // intensity is I(θ) = Le·A·cosθ. The local models cannot light with a surface, so a spot light of
+  // exactly that far field (cutoff 90°, exponent 1, I0 = Φ/4π = Le·A) stands in for it; the path
+  // tracer lights with the panel and leaves the proxy out. Φ = 80 W gives ≈ 0.4 on the floor's centre.
   const Vec3 light_color(1.0f, 0.92f, 0.8f);
   constexpr float kPower = 80.0f;
+  constexpr float kPanelArea = 0.25f;
   Material panel;
   panel.name = "light";
   panel.front.ambient = Vec3(0.0f);
   panel.front.diffuse = Vec3(0.0f);
-  panel.front.emission = light_color * (kPower / (kPi * 0.25f));
+  panel.front.emission = light_color * (kPower / (4.0f * kPi * kPanelArea));
   panel.back = panel.front;
   scene.materials.push_back(panel);
   add_object(scene, make_plane(Vec2(0.5f)), static_cast<std::uint32_t>(scene.materials.size() - 1),
              translate(Vec3(0.0f, 1.98f, 0.0f)) * rotate(180.0f, Vec3(1, 0, 0)));
-  add_point_light(scene, Vec3(0.0f, 1.9f, 0.0f), kPower, light_color);
+  Light proxy{SpotLight{Vec3(0.0f, 1.97f, 0.0f), Vec3(0.0f, -1.0f, 0.0f), kPower, light_color, 90.0f, 1.0f}};
+  proxy.area_proxy = true;
+  scene.lights.push_back(proxy);
 
   // Looking in through the open front; the opening (2 m, 2.9 m away) just fills the height.
   scene.camera.eye = Vec3(0.0f, 1.0f, 3.9f);

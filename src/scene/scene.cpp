@@ -17,4 +17,11 @@ Bounds Scene::bounds() const {
   return b;
 }
 
+std::vector<Light> lights_for_global_illumination(const std::vector<Light>& lights) {
+  std::vector<Light> out;
+  for (const Light& l : lights)
+    if (l.enabled && !l.area_proxy) out.push_back(l);
+  return out;
+}
+
 }  // namespace shadelab

@@ -16,7 +16,7 @@ float parse_cutoff(const JsonNode& node) {
 }
 
 PointLight parse_point(const JsonNode& node) {
-  node.expect_object({"type", "enabled", "position", "power", "color"}, "a point light");
+  node.expect_object({"type", "enabled", "area_proxy", "position", "power", "color"}, "a point light");
   PointLight light;
   if (auto v = node.find("position")) light.position = v->vec3();
   if (auto v = node.find("power")) light.power = v->non_negative();
@@ -25,7 +25,7 @@ PointLight parse_point(const JsonNode& node) {
 }
 
 DirectionalLight parse_directional(const JsonNode& node) {
-  node.expect_object({"type", "enabled", "direction", "color", "intensity"}, "a directional light");
+  node.expect_object({"type", "enabled", "area_proxy", "direction", "color", "intensity"}, "a directional light");
   DirectionalLight light;
   if (auto v = node.find("direction")) light.direction = v->direction();
   if (auto v = node.find("color")) light.color = v->color();
@@ -34,7 +34,7 @@ DirectionalLight parse_directional(const JsonNode& node) {
 }
 
 SpotLight parse_spot(const JsonNode& node) {
-  node.expect_object({"type", "enabled", "position", "direction", "power", "color", "cutoff", "exponent"},
+  node.expect_object({"type", "enabled", "area_proxy", "position", "direction", "power", "color", "cutoff", "exponent"},
                      "a spot light");
   SpotLight light;
   if (auto v = node.find("position")) light.position = v->vec3();
@@ -47,7 +47,7 @@ SpotLight parse_spot(const JsonNode& node) {
 }
 
 GlLight parse_gl(const JsonNode& node) {
-  node.expect_object({"type", "enabled", "position", "ambient", "diffuse", "specular", "attenuation", "spot_direction",
+  node.expect_object({"type", "enabled", "area_proxy", "position", "ambient", "diffuse", "specular", "attenuation", "spot_direction",
                       "spot_exponent", "spot_cutoff"},
                      "a gl light");
   GlLight light;
@@ -85,6 +85,7 @@ Light parse_light(const JsonNode& node) {
   else light.source = parse_gl(node);
   // A disabled light stays in the scene, so that a tool can switch it back on.
   if (auto v = node.find("enabled")) light.enabled = v->boolean();
+  if (auto v = node.find("area_proxy")) light.area_proxy = v->boolean();
   return light;
 }
 

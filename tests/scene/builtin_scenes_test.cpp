@@ -35,7 +35,8 @@ bool is_plane(const Mesh& m) {
   return std::all_of(m.normals.begin(), m.normals.end(), [](Vec3 n) { return n == Vec3(0, 1, 0); });
 }
 
-// L = ρa·A + Σ (ρd/π)·max(N·L, 0)·Φ/(4πd²) over the point lights, largest channel.
+// L = ρa·A + Σ (ρd/π)·max(N·L, 0)·Φ/(4πd²)·spot over the point and spot lights, largest channel, with
+// spot = (cos α)^exponent inside the cone.
 float lambert_radiance(const Scene& scene, Vec3 p, Vec3 n, const SurfaceMaterial& m) {
   Vec3 l = m.ambient * scene.settings.ambient;
   for (const Light& light : scene.lights) {
@@ -45,6 +46,14 @@ float lambert_radiance(const Scene& scene, Vec3 p, Vec3 n, const SurfaceMaterial
       const float d2 = glm::dot(to_light, to_light);
       const float cos_theta = std::max(glm::dot(n, glm::normalize(to_light)), 0.0f);
       l += (m.diffuse / kPi) * cos_theta * point->power * point->color / (4.0f * kPi * d2);
+    } else if (const auto* spot = std::get_if<SpotLight>(&light.source)) {
+      const Vec3 to_light = spot->position - p;
+      const float d2 = glm::dot(to_light, to_light);
+      const float cos_theta = std::max(glm::dot(n, glm::normalize(to_light)), 0.0f);
+      const float cos_alpha = glm::dot(-glm::normalize(to_light), glm::normalize(spot->direction));
+      if (cos_alpha < std::cos(spot->cutoff * kPi / 180.0f)) continue;
+      const float falloff = std::pow(std::max(cos_alpha, 0.0f), spot->exponent);
+      l += (m.diffuse / kPi) * cos_theta * falloff * spot->power * spot->color / (4.0f * kPi * d2);
     }
   }
   return max_component(l);
@@ -147,10 +156,22 @@ TEST(BuiltinScenes, CornellHasFiveWallsTwoBlocksAndAnEmissivePanelUnderTheCeilin
   EXPECT_EQ(walls, 5);
   EXPECT_EQ(blocks, 2);
   EXPECT_EQ(panels, 1);
+  // One light for the local models: a proxy with the panel's far field, I(θ) = Le·A·cosθ, just under it.
   ASSERT_EQ(scene.lights.size(), 1u);
-  const auto& light = std::get<PointLight>(scene.lights[0].source);
-  EXPECT_GT(light.position.y, 1.8f);
-  EXPECT_LT(light.position.y, 2.0f);
+  EXPECT_TRUE(scene.lights[0].area_proxy);
+  const auto& light = std::get<SpotLight>(scene.lights[0].source);
+  EXPECT_GT(light.position.y, 1.9f);
+  EXPECT_LT(light.position.y, 1.98f);
+  EXPECT_EQ(light.direction, Vec3(0, -1, 0));
+  EXPECT_EQ(light.cutoff, 90.0f);
+  EXPECT_EQ(light.exponent, 1.0f);
+  const Material* panel = nullptr;
+  for (const Material& m : scene.materials)
+    if (m.front.emission != Vec3(0.0f)) panel = &m;
+  ASSERT_NE(panel, nullptr);
+  const Vec3 intensity = light.power * light.color / (4.0f * kPi);  // I0 = Φ/4π
+  EXPECT_TRUE(test::near_vec(intensity, panel->front.emission * 0.25f, 1e-4f));  // = Le·A
+  EXPECT_TRUE(lights_for_global_illumination(scene.lights).empty());  // the path tracer uses the panel
 }
 
 TEST(BuiltinScenes, SpheresHaveRisingShininessInCoarseAndFineRows) {
@@ -212,10 +233,10 @@ TEST(LoadAny, BuiltinSceneFileModelOrAClearError) {
   EXPECT_EQ(load_any(scene_path).lights.size(), 4u);
   EXPECT_EQ(load_any(test::data_path("models/octahedron.obj").string()).lights.size(), 3u);
   EXPECT_TRUE(test::throws_input_error([] { load_any("teapot"); }, "",
-                                       "expected a scene file (.json), a model file (.obj) or one of the built-in scenes: "
+                                       "expected a scene file (.json), a model file (.obj, .gltf, .glb, .stl, .ply) or one of the built-in scenes: "
                                        "showcase, cornell, spheres"));
   EXPECT_TRUE(test::throws_input_error([] { load_any("model.fbx"); }, "", "expected a scene file"));
-  EXPECT_TRUE(test::throws_input_error([] { load_any("model.ply"); }, "", "not supported yet"));
+  EXPECT_TRUE(test::throws_input_error([] { load_any("model.ply"); }, "", "model file not found"));
 }
 
 }  // namespace

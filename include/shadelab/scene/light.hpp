@@ -3,6 +3,7 @@
 
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "shadelab/core/math.hpp"
 
@@ -48,6 +49,13 @@ struct GlLight {
 struct Light {
   std::variant<PointLight, DirectionalLight, SpotLight, GlLight> source;
   bool enabled = true;
+  // A light that stands in for an emissive surface (an area light) in the local models, which cannot
+  // light with surfaces. The path tracer lights with the surface itself and leaves the proxy out, so
+  // the light is not counted twice.
+  bool area_proxy = false;
 };
+
+// The lights the path tracer uses: the enabled ones that are not area proxies.
+std::vector<Light> lights_for_global_illumination(const std::vector<Light>& lights);
 
 }  // namespace shadelab
