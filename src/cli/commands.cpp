@@ -1,14 +1,20 @@
 #include "cli/commands.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+
+#include <unistd.h>
 
 #include <fmt/format.h>
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/image/io.hpp"
+#include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/render/render.hpp"
 #include "shadelab/scene/load.hpp"
 #include "shadelab/tools/sheet.hpp"
@@ -70,6 +76,46 @@ void apply_view(const ViewOptions& view, Scene& scene) {
   }
 }
 
+namespace {
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted.store(true); }
+
+// The path tracer writes its picture as it goes (each write atomic), so a long render stopped by
+// Ctrl-C, or killed, still leaves a valid image; Ctrl-C also stops it cleanly at the next progress call.
+PathStats render_path_progressively(const Scene& scene, const RenderSettings& settings, const std::string& output,
+                                    bool quiet) {
+  validate_settings(settings);
+  const EncodeSettings encode{settings.exposure, settings.output};
+  const bool live = !quiet && isatty(STDERR_FILENO);
+  interrupted.store(false);
+  auto previous = std::signal(SIGINT, on_interrupt);
+  const auto start = std::chrono::steady_clock::now();
+  const PathProgress progress = [&](const Image& average, int samples_done) {
+    write_image(output, average, encode);
+    if (live) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\rshadelab: path tracing %d/%d samples per pixel, %.2f M samples/s   ", samples_done,
+                   settings.samples_per_pixel,
+                   static_cast<double>(samples_done) * settings.width * settings.height / std::max(s, 1e-9) / 1e6);
+    }
+    return !interrupted.load();
+  };
+  PathResult result;
+  try {
+    result = render_path(scene, settings, progress);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  if (live) std::fprintf(stderr, "\n");
+  write_image(output, result.image, encode);
+  return result.stats;
+}
+
+}  // namespace
+
 int render_command(const RenderOptions& options) {
   check_output_path(options.output);
   const auto start = std::chrono::steady_clock::now();
@@ -78,15 +124,24 @@ int render_command(const RenderOptions& options) {
   RenderSettings settings = scene.settings;
   apply_overrides(options.settings, settings);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
-  const Image image = render(scene, settings);
-  write_image(options.output, image, EncodeSettings{settings.exposure, settings.output});
+  std::string extra;
+  bool stopped = false;
+  if (settings.backend == Backend::path) {
+    const PathStats stats = render_path_progressively(scene, settings, options.output, options.quiet);
+    extra = fmt::format(", {} samples per pixel, {:.2f} M samples/s", stats.samples_per_pixel,
+                        stats.samples_per_second / 1e6);
+    stopped = stats.stopped;
+  } else {
+    write_image(options.output, render(scene, settings), EncodeSettings{settings.exposure, settings.output});
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!options.quiet)
-    std::printf("shadelab: wrote %s (%dx%d, %s lighting, %s shading, %s, %zu triangles, %.2f s)\n",
-                absolute(options.output).c_str(), settings.width, settings.height,
-                std::string(to_string(settings.lighting)).c_str(), std::string(to_string(settings.shading)).c_str(),
-                std::string(to_string(settings.backend)).c_str(), scene.triangle_count(), seconds);
-  return 0;
+  if (!options.quiet || stopped)
+    std::printf("shadelab: %s %s (%dx%d, %s lighting, %s shading, %s, %zu triangles%s, %.2f s)\n",
+                stopped ? "stopped early; wrote" : "wrote", absolute(options.output).c_str(), settings.width,
+                settings.height, std::string(to_string(settings.lighting)).c_str(),
+                std::string(to_string(settings.shading)).c_str(), std::string(to_string(settings.backend)).c_str(),
+                scene.triangle_count(), extra.c_str(), seconds);
+  return stopped ? 130 : 0;  // 130: stopped by Ctrl-C, as shells report it
 }
 
 int sheet_command(const SheetOptions& options) {
@@ -111,6 +166,35 @@ int sheet_command(const SheetOptions& options) {
 int scenes_command() {
   for (const std::string& name : builtin_scene_names())
     std::printf("%-10s %s\n", name.c_str(), builtin_scene_description(name).c_str());
+  return 0;
+}
+
+namespace {
+
+std::string vec3_text(Vec3 v) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x, v.y, v.z); }
+
+}  // namespace
+
+int info_command(const std::string& path) {
+  const ModelData model = load_model(path);
+  const ModelStats s = model_stats(model);
+  std::string out = fmt::format("{}\n", path);
+  out += fmt::format("meshes:    {}\ntriangles: {}\nvertices:  {}\nmaterials: {}\ntextures:  {}\nlights:    {}\ncameras:   {}\n",
+                     s.meshes, s.triangles, s.vertices, s.materials, s.textures, s.lights, s.cameras);
+  out += fmt::format("bounds:    min {} max {} size {}\n", vec3_text(s.bounds.min), vec3_text(s.bounds.max),
+                     vec3_text(s.bounds.extent()));
+  for (std::size_t i = 0; i < model.meshes.size(); ++i) {
+    const Mesh& m = model.meshes[i];
+    out += fmt::format("mesh {}: \"{}\", {} triangles, {} vertices, material \"{}\"{}{}\n", i, model.mesh_names[i],
+                       m.triangle_count(), m.vertex_count(), model.materials[model.mesh_materials[i]].name,
+                       m.uvs.empty() ? "" : ", uvs", m.colors.empty() ? "" : ", vertex colours");
+  }
+  for (const std::string& t : model.textures) out += fmt::format("texture: {}\n", t);
+  for (const ModelCamera& c : model.cameras)
+    out += fmt::format("camera: \"{}\" at {} looking at {}\n", c.name, vec3_text(c.camera.eye), vec3_text(c.camera.target));
+  out += fmt::format("warnings:  {}\n", model.warnings.size());
+  for (const std::string& w : model.warnings) out += fmt::format("warning: {}\n", w);
+  std::fputs(out.c_str(), stdout);
   return 0;
 }
 

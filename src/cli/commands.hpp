@@ -63,6 +63,9 @@ int sheet_command(const SheetOptions& options);
 
 int scenes_command();
 
+// `shadelab info FILE`: what a model file holds (counts, world bounds, per-mesh lines, warnings).
+int info_command(const std::string& path);
+
 // Runs `body`, turning InputError into one line "shadelab COMMAND: <message>" and exit code 2.
 template <class Body>
 int guarded(const char* command, Body&& body) {

@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
 
   shadelab::cli::RenderOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "render a scene to an image file");
-  render_cmd->add_option("scene", render.scene, "a .json scene file, an .obj model, or a built-in name (default: showcase)");
+  render_cmd->add_option("scene", render.scene, "a .json scene file, a model (.obj .gltf .glb .stl .ply), or a built-in name (default: showcase)");
   render_cmd->add_option("-o,--out", render.output, "output image: .png, .ppm, .pfm or .exr")->required();
   render_cmd->add_flag("-q,--quiet", render.quiet, "print nothing on success");
   render_cmd->add_flag("--ortho", render.view.orthographic, "orthographic camera with the same framing");
@@ -109,9 +109,13 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("scenes", "list the built-in scenes");
 
+  std::string info_file;
+  CLI::App* info_cmd = app.add_subcommand("info", "print what a model file holds: meshes, triangles, materials, bounds, warnings");
+  info_cmd->add_option("file", info_file, "a model file: .obj, .gltf, .glb, .stl or .ply")->required();
+
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
-    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet or scenes (see shadelab --help)\n",
+    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, scenes or info (see shadelab --help)\n",
                  argv[1]);
     return 2;
   }
@@ -132,5 +136,6 @@ int main(int argc, char** argv) {
   using namespace shadelab::cli;
   if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
+  if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file); });
   return guarded("scenes", [] { return scenes_command(); });
 }

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
 
 #include "shadelab/image/io.hpp"
 #include "support/support.hpp"
@@ -147,6 +148,54 @@ TEST(Cli, AFailedRenderNeverClobbersAnExistingFile) {
                        "nope");
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << entry.path();
+}
+
+TEST(Cli, AnObjModelIsFramedAndLit) {
+  // No scene file: the model is framed from a three-quarter view and lit by the default rig, so it
+  // fills a good part of the picture and is lit.
+  const fs::path out = shadelab::test::output_dir() / "model.pfm";
+  const auto r = run_shadelab("render " + quote(shadelab::test::data_path("models/octahedron.obj").string()) +
+                              " --width 64 --height 64 -o " + quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const shadelab::Image image = shadelab::read_image(out.string());
+  int covered = 0, left = 64, right = 0, top = 64, bottom = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      if (shadelab::max_component(image.at(x, y)) > 0.2f) {
+        ++covered;
+        left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
+      }
+  EXPECT_GT(covered, 64 * 64 / 5) << "the model fills the frame";
+  EXPECT_GT(left, 0);
+  EXPECT_LT(right, 63);
+  EXPECT_GT(top, 0);
+  EXPECT_LT(bottom, 63);  // ... and all of it is in the frame
+}
+
+TEST(Cli, OrthographicAndTriangleBudget) {
+  const fs::path dir = shadelab::test::output_dir();
+  const fs::path out = dir / "ortho.png";
+  ASSERT_EQ(run_shadelab("render showcase -q --ortho --width 32 --height 24 -o " + quote(out.string())).exit_code, 0);
+  EXPECT_TRUE(fs::exists(out));
+  expect_clean_failure(run_shadelab("render showcase --max-triangles 10 -o " + quote((dir / "big.png").string())),
+                       "--max-triangles 10");
+  EXPECT_FALSE(fs::exists(dir / "big.png"));
+}
+
+TEST(Cli, AStoppedPathTraceLeavesAValidImage) {
+  // Ctrl-C (SIGINT) after about two seconds of a render that would take hours: the picture so far is
+  // written, whole, and the command says it stopped early (exit code 130, as a shell reports Ctrl-C).
+  const fs::path out = shadelab::test::output_dir() / "stopped.pfm";
+  const std::string command = "timeout --preserve-status -s INT 2 " + quote(SHADELAB_BINARY) +
+                              " render cornell --backend path --spp 1000000 --width 48 --height 48 -o " +
+                              quote(out.string()) + " >/dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const shadelab::Image image = shadelab::read_image(out.string());
+  ASSERT_EQ(image.width, 48);
+  double sum = 0;
+  for (const auto& p : image.pixels) sum += p.x + p.y + p.z;
+  EXPECT_GT(sum, 0.0) << "the image has the light gathered so far";
 }
 
 TEST(Cli, SheetRendersAGrid) {
