@@ -23,6 +23,15 @@ RenderTarget::RenderTarget(int width, int height, Vec3 background)
     : colour(checked_width(width, height), height, background),
       depth(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 1.0f) {}
 
+RenderTarget RenderTarget::depth_only(int width, int height) {
+  RenderTarget target(1, 1);
+  target.colour = Image();
+  target.colour.width = checked_width(width, height);
+  target.colour.height = height;
+  target.depth.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 1.0f);
+  return target;
+}
+
 void RenderTarget::clear(Vec3 background) {
   std::fill(colour.pixels.begin(), colour.pixels.end(), background);
   std::fill(depth.begin(), depth.end(), 1.0f);

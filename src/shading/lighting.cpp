@@ -97,7 +97,8 @@ LightIncidence light_incidence(const ShadingLight& light, Vec3 p) {
   return in;
 }
 
-Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceMaterial& m) {
+Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceMaterial& m,
+                std::span<const float> visibility) {
   const bool gl = context.model == LightingModel::gl;
   const bool true_view = (!gl || context.local_viewer) && !context.orthographic;
   const Vec3 to_eye = context.eye - position;
@@ -107,11 +108,19 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
   // Le + ρa·A
   Vec3 colour = m.emission + m.ambient * context.global_ambient;
 
-  for (const ShadingLight& light : context.lights) {
+  for (std::size_t i = 0; i < context.lights.size(); ++i) {
+    const ShadingLight& light = context.lights[i];
     const LightIncidence in = light_incidence(light, position);
     if (in.scale == 0.0f) continue;
+    const float visible = i < visibility.size() ? visibility[i] : 1.0f;
+    const Vec3 ambient = m.ambient * light.ambient;
+    if (!(visible > 0.0f)) {  // in shadow: exactly the light with d_l = s_l = 0
+      colour += in.scale * ambient;
+      continue;
+    }
     const float n_dot_l = glm::dot(n, in.to_light);
-    Vec3 term = m.ambient * light.ambient + lambert_cosine(n, in.to_light) * m.diffuse * light.diffuse;
+    const Vec3 diffuse = lambert_cosine(n, in.to_light) * m.diffuse * light.diffuse;
+    Vec3 specular_term(0.0f);
     if (n_dot_l > 0.0f) {  // f = 0 where N·L ≤ 0
       float specular = 0.0f;
       switch (context.model) {
@@ -120,8 +129,10 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
         case LightingModel::blinn_phong:
         case LightingModel::gl: specular = blinn_phong_specular(n, half_vector(in.to_light, v), m.shininess); break;
       }
-      term += specular * m.specular * light.specular;
+      specular_term = specular * m.specular * light.specular;
     }
+    // Unshadowed, the sum keeps the order (a + d) + s, so that images without shadows stay bit-for-bit.
+    const Vec3 term = visible < 1.0f ? ambient + visible * (diffuse + specular_term) : ambient + diffuse + specular_term;
     colour += in.scale * term;
   }
   // OpenGL clamps each lit colour to [0,1]; the gl model does the same, on purpose, to match it.
@@ -129,9 +140,11 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
   return colour;
 }
 
-Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Material& material) {
-  if (!point.front_facing && context.two_sided) return shade_side(context, point.position, -point.normal, material.back);
-  return shade_side(context, point.position, point.normal, material.front);
+Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Material& material,
+           std::span<const float> visibility) {
+  if (!point.front_facing && context.two_sided)
+    return shade_side(context, point.position, -point.normal, material.back, visibility);
+  return shade_side(context, point.position, point.normal, material.front, visibility);
 }
 
 }  // namespace shadelab

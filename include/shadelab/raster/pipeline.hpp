@@ -10,6 +10,7 @@
 // depend on the number of threads.
 #pragma once
 
+#include <cassert>
 #include <vector>
 
 #include "shadelab/core/parallel.hpp"
@@ -29,6 +30,7 @@ template <RasterShader S> struct TriangleChunk;
 template <RasterShader S>
 void draw(const S& shader, const MeshView& mesh, RenderTarget& target, const DrawOptions& options = {}) {
   validate_mesh_view(mesh);
+  assert(!ShaderTraits<S>::writes_colour || target.has_colour());  // a colour shader needs a colour image
   const Viewport viewport{target.width(), target.height()};
   const TileGrid grid = make_tile_grid(viewport.width, viewport.height);
   const ShadedVertices<S> shaded = vertex_stage(shader, mesh, options.threads);  // 1. vertex stage

@@ -19,6 +19,10 @@
 //     Vec3 fragment(const Varyings<3>& in, const FragmentContext& ctx) const { return in.vec3(0); }
 //   };
 //
+// Depth only: a shader that declares `static constexpr bool writes_colour = false;` never has its fragment
+// called; draw() only runs the depth test and writes depth (a shadow map pass), and the target may be a
+// RenderTarget::depth_only one, without a colour image.
+//
 // Optional per-primitive stage: a shader that defines `P primitive(const PrimitiveInput<N>&) const` gets
 // it called once per triangle (with its three vertices' varyings, as the vertex stage wrote them, and its
 // facing), and its fragment takes the result as a third argument: `fragment(in, ctx, const P&)`.
@@ -83,6 +87,11 @@ constexpr int flat_varying_count_of() {
   if constexpr (requires { S::flat_varying_count; }) return S::flat_varying_count;
   else return 0;
 }
+template <class S>
+constexpr bool writes_colour_of() {
+  if constexpr (requires { S::writes_colour; }) return S::writes_colour;
+  else return true;
+}
 }  // namespace detail
 
 template <class S>
@@ -119,6 +128,7 @@ struct ShaderTraits {
   static constexpr int flat = detail::flat_varying_count_of<S>();
   static constexpr int smooth = varyings - flat;  // the first `smooth` varyings are interpolated
   static constexpr bool has_primitive_stage = HasPrimitiveStage<S>;
+  static constexpr bool writes_colour = detail::writes_colour_of<S>();
   using PrimitiveData = typename PrimitiveDataOf<S>::type;
 };
 

@@ -23,8 +23,11 @@ struct RenderTarget {
   std::vector<float> depth;  // window depth z_win in [0, 1], row-major like colour
 
   RenderTarget(int width, int height, Vec3 background = Vec3(0.0f));
+  // A target with a depth buffer only (colour has the size but no pixels), for depth-only shaders.
+  static RenderTarget depth_only(int width, int height);
   int width() const { return colour.width; }
   int height() const { return colour.height; }
+  bool has_colour() const { return !colour.pixels.empty(); }
   // Clears colour to `background` and depth to 1.
   void clear(Vec3 background);
 };

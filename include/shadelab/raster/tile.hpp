@@ -53,7 +53,9 @@ void rasterize_in_tile(const S& shader, const TriangleSetup<S>& tri, const Pixel
       if ((w0 | w1 | w2) >= 0) {  // all three non-negative: the sign bits are clear
         const std::size_t i = row_start + static_cast<std::size_t>(x);
         const float z = tri.z.a * static_cast<float>(x) + z_row;
-        if (!depth_test) {
+        if constexpr (!ShaderTraits<S>::writes_colour) {  // a depth pass: no fragment, no colour
+          if (z < target.depth[i]) target.depth[i] = z;
+        } else if (!depth_test) {
           target.colour.pixels[i] = fragment_stage(shader, tri, x, y);
         } else if (z < target.depth[i]) {  // early depth test: fragments never change depth
           target.depth[i] = z;

@@ -118,9 +118,16 @@ LightIncidence light_incidence(const ShadingLight& light, Vec3 p);
 
 // The radiance (lambert, phong, blinn-phong) or the OpenGL colour (gl) leaving `point` toward the
 // eye. Back faces with two_sided use the flipped normal and the `back` side of the material.
-Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Material& material);
+//
+// Shadows: `visibility[i]` ∈ [0,1] scales light i's diffuse and specular terms (its ambient a_l is never
+// shadowed): L = … + att·spot·(ρa·a_l + v_i·(ρd·max(N·L,0)·d_l + f·ρs·S·s_l)). Lights past the end of the
+// span, and every light when it is empty (the default), have v = 1 and are summed exactly as without it;
+// v = 0 gives exactly the light with zero diffuse and specular.
+Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Material& material,
+           std::span<const float> visibility = {});
 
 // The same with the side already chosen and the normal already oriented.
-Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 normal, const SurfaceMaterial& material);
+Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 normal, const SurfaceMaterial& material,
+                std::span<const float> visibility = {});
 
 }  // namespace shadelab
