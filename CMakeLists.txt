@@ -25,6 +25,8 @@ find_package(glm CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
 find_package(tinyexr CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -35,7 +37,8 @@ include(cmake/ShadelabModule.cmake)
 shadelab_module(core    PUBLIC_DEPS glm::glm Threads::Threads)
 shadelab_module(image   PUBLIC_DEPS shadelab_core PRIVATE_DEPS PkgConfig::STB tinyexr::tinyexr)
 shadelab_module(scene   PUBLIC_DEPS shadelab_core shadelab_image
-                        PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt)
+                        PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt
+                                     TinyGLTF::TinyGLTF assimp::assimp)
 shadelab_module(shading PUBLIC_DEPS shadelab_core shadelab_scene shadelab_image)
 shadelab_module(raster  PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
 shadelab_module(ray     PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
@@ -67,3 +70,9 @@ if(SHADELAB_BUILD_BENCH)
 endif()
 
 include(cmake/ShadelabInstall.cmake)
+
+# A user's own shaders in the pipeline (the README's example, kept compiling).
+add_executable(lecture_shader examples/lecture_shader.cpp)
+set_target_properties(lecture_shader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/examples)
+target_link_libraries(lecture_shader PRIVATE shadelab)
+shadelab_warnings(lecture_shader)

@@ -26,6 +26,17 @@ if(TARGET shadelab_tests_cli)
   add_dependencies(shadelab_tests_cli shadelab_cli)  # the CLI tests run the real binary
 endif()
 
+# Debian's assimp-testmodels corpus through the real binary, one process per file under `timeout`
+# (skipped where the package is absent).
+file(GLOB corpus_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*.cpp)
+if(corpus_sources)
+  add_executable(shadelab_tests_corpus ${corpus_sources})
+  target_link_libraries(shadelab_tests_corpus PRIVATE shadelab_test_support GTest::gtest_main)
+  shadelab_warnings(shadelab_tests_corpus)
+  add_dependencies(shadelab_tests_corpus shadelab_cli)
+  gtest_discover_tests(shadelab_tests_corpus DISCOVERY_TIMEOUT 60 TEST_PREFIX "corpus." PROPERTIES TIMEOUT 900)
+endif()
+
 # The gl model against Mesa's OpenGL itself, where OSMesa is installed (scripts/setup.sh installs it).
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 if(OSMESA_FOUND)
@@ -43,3 +54,6 @@ endif()
 # The installed package works for another project: find_package(shadelab) and shadelab::shadelab.
 add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The README's user-shader example runs and writes its picture.
+add_test(NAME examples.lecture_shader COMMAND lecture_shader ${CMAKE_CURRENT_BINARY_DIR}/output/lecture_shader.png)
