@@ -229,12 +229,11 @@ Bvh::Bvh(std::span<const WorldTriangle> triangles, int threads) {
 
 // Front-to-back traversal with an explicit stack (pbrt-v4, BVHAggregate::Intersect): the child on the
 // near side of the split axis first, so the far one is often culled by the shrinking t_max.
-TriangleHit Bvh::intersect(const Ray& ray, TraceOptions options) const {
-  TriangleHit hit;
-  if (nodes_.empty()) return hit;
-  const WatertightRay tri_ray(ray);
+// `leaf(i, t_max)` tests triangle i and may shrink t_max; it returns true to end the traversal.
+template <class Leaf>
+void Bvh::traverse(const Ray& ray, float& t_max, Leaf&& leaf) const {
+  if (nodes_.empty()) return;
   const BoxRay box_ray(ray);
-  float t_max = ray.t_max;
   std::uint32_t stack[kStackSize];
   int top = 0;
   std::uint32_t current = 0;
@@ -242,16 +241,8 @@ TriangleHit Bvh::intersect(const Ray& ray, TraceOptions options) const {
     const LinearBVHNode& node = nodes_[current];
     if (intersect_box(box_ray, node.bounds, ray.t_min, t_max)) {
       if (node.triangle_count > 0) {
-        for (std::uint32_t i = node.offset; i < node.offset + node.triangle_count; ++i) {
-          const WorldTriangle& tri = triangles_[i];
-          TriangleIntersection x;
-          if (!intersect_triangle(tri_ray, tri.p0, tri.p1, tri.p2, ray.t_min, t_max, x)) continue;
-          if (options.cull_back_faces && is_back_facing(tri, ray.direction)) continue;
-          t_max = x.t;
-          hit.t = x.t;
-          hit.barycentric = x.barycentric;
-          hit.triangle = ids_[i];
-        }
+        for (std::uint32_t i = node.offset; i < node.offset + node.triangle_count; ++i)
+          if (leaf(i, t_max)) return;
         if (top == 0) break;
         current = stack[--top];
       } else if (box_ray.negative[node.split_axis]) {
@@ -266,40 +257,37 @@ TriangleHit Bvh::intersect(const Ray& ray, TraceOptions options) const {
       current = stack[--top];
     }
   }
+}
+
+TriangleHit Bvh::intersect(const Ray& ray, TraceOptions options) const {
+  TriangleHit hit;
+  const WatertightRay tri_ray(ray);
+  float t_max = ray.t_max;
+  traverse(ray, t_max, [&](std::uint32_t i, float& t) {
+    const WorldTriangle& tri = triangles_[i];
+    TriangleIntersection x;
+    if (!intersect_triangle(tri_ray, tri.p0, tri.p1, tri.p2, ray.t_min, t, x)) return false;
+    if (options.cull_back_faces && is_back_facing(tri, ray.direction)) return false;
+    t = x.t;
+    hit.t = x.t;
+    hit.barycentric = x.barycentric;
+    hit.triangle = ids_[i];
+    return false;
+  });
   return hit;
 }
 
 bool Bvh::occluded(const Ray& ray) const {
-  if (nodes_.empty()) return false;
   const WatertightRay tri_ray(ray);
-  const BoxRay box_ray(ray);
-  std::uint32_t stack[kStackSize];
-  int top = 0;
-  std::uint32_t current = 0;
-  for (;;) {
-    const LinearBVHNode& node = nodes_[current];
-    if (intersect_box(box_ray, node.bounds, ray.t_min, ray.t_max)) {
-      if (node.triangle_count > 0) {
-        for (std::uint32_t i = node.offset; i < node.offset + node.triangle_count; ++i) {
-          const WorldTriangle& tri = triangles_[i];
-          TriangleIntersection x;
-          if (intersect_triangle(tri_ray, tri.p0, tri.p1, tri.p2, ray.t_min, ray.t_max, x)) return true;
-        }
-        if (top == 0) break;
-        current = stack[--top];
-      } else if (box_ray.negative[node.split_axis]) {
-        stack[top++] = current + 1;
-        current = node.offset;
-      } else {
-        stack[top++] = node.offset;
-        current = current + 1;
-      }
-    } else {
-      if (top == 0) break;
-      current = stack[--top];
-    }
-  }
-  return false;
+  float t_max = ray.t_max;
+  bool blocked = false;
+  traverse(ray, t_max, [&](std::uint32_t i, float& t) {
+    const WorldTriangle& tri = triangles_[i];
+    TriangleIntersection x;
+    blocked = intersect_triangle(tri_ray, tri.p0, tri.p1, tri.p2, ray.t_min, t, x);
+    return blocked;  // any hit will do
+  });
+  return blocked;
 }
 
 BvhStats Bvh::stats() const {

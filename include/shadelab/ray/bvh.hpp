@@ -75,6 +75,9 @@ class Bvh {
   std::size_t triangle_count() const { return triangles_.size(); }
 
  private:
+  template <class Leaf>
+  void traverse(const Ray& ray, float& t_max, Leaf&& leaf) const;
+
   std::vector<LinearBVHNode> nodes_;
   std::vector<WorldTriangle> triangles_;  // in leaf order
   std::vector<std::uint32_t> ids_;        // leaf order -> index in the original span
