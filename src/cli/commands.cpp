@@ -191,7 +191,8 @@ int info_command(const std::string& path) {
   }
   for (const std::string& t : model.textures) out += fmt::format("texture: {}\n", t);
   for (const ModelCamera& c : model.cameras)
-    out += fmt::format("camera: \"{}\" at {} looking at {}\n", c.name, vec3_text(c.camera.eye), vec3_text(c.camera.target));
+    out += fmt::format("camera: \"{}\" ({}) at {} looking at {}\n", c.name, c.camera.orthographic() ? "orthographic" : "perspective",
+                       vec3_text(c.camera.eye), vec3_text(c.camera.target));
   out += fmt::format("warnings:  {}\n", model.warnings.size());
   for (const std::string& w : model.warnings) out += fmt::format("warning: {}\n", w);
   std::fputs(out.c_str(), stdout);

@@ -1,7 +1,12 @@
 // src/scene/framing.cpp — a camera and lights for a scene nobody set up: frame_camera and
-// scene_from_model (a model file dropped on the renderer, lit by a three-point rig).
+// scene_from_model (a model file dropped on the renderer, lit by its own lights at a visible exposure,
+// or by a three-point rig when it brings none).
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
+
+#include <fmt/format.h>
 
 #include "shadelab/core/transform.hpp"
 #include "shadelab/scene/load.hpp"
@@ -64,22 +69,55 @@ void frame_camera(Scene& scene) {
   camera.far = static_cast<float>(distance + 2.0 * radius);
 }
 
-Scene scene_from_model(const std::string& path) {
-  ModelData model = load_model(path);
-  Scene scene;
-  scene.name = path;
-  scene.materials = std::move(model.materials);
-  scene.warnings = std::move(model.warnings);
-  for (std::size_t i = 0; i < model.meshes.size(); ++i) {
-    scene.objects.push_back(Object{static_cast<std::uint32_t>(scene.meshes.size()), model.mesh_materials[i], Mat4(1.0f)});
-    scene.meshes.push_back(std::move(model.meshes[i]));
-  }
-  frame_camera(scene);
+namespace {
 
+// The radiance the default rig's key light gives; a file's lights are scaled to about this.
+constexpr double kTargetRadiance = 0.75;
+
+// Radiance on a ρd = 0.8 surface at the model's centre facing each light, summed: L = (ρd/π)·E.
+double estimated_radiance(const std::vector<Light>& lights, const Sphere& sphere) {
+  constexpr double kAlbedo = 0.8;
+  double irradiance = 0.0;
+  for (const Light& light : lights) {
+    if (!light.enabled) continue;
+    if (const auto* d = std::get_if<DirectionalLight>(&light.source)) {
+      irradiance += d->intensity * max_component(d->color);
+      continue;
+    }
+    DVec3 position;
+    double intensity = 0.0;  // I = Φ/4π
+    if (const auto* p = std::get_if<PointLight>(&light.source)) {
+      position = DVec3(p->position);
+      intensity = p->power * max_component(p->color) / (4.0 * kPiD);
+    } else if (const auto* sp = std::get_if<SpotLight>(&light.source)) {
+      position = DVec3(sp->position);
+      const DVec3 to_center = sphere.center - position;
+      const double len = glm::length(to_center);
+      // A spot that misses the model's centre still lights its side: count it when the model is in the cone.
+      const double cos_angle = len > 0.0 ? glm::dot(to_center / len, glm::normalize(DVec3(sp->direction))) : 1.0;
+      const double cone = std::cos(std::min(90.0, sp->cutoff + std::asin(std::min(1.0, sphere.radius / std::max(len, 1e-30))) * 180.0 / kPiD) * kPiD / 180.0);
+      if (cos_angle >= cone) intensity = sp->power * max_component(sp->color) / (4.0 * kPiD);
+    } else {
+      continue;  // GL lights do not come from model files
+    }
+    const double d = std::max(glm::length(position - sphere.center), 0.5 * sphere.radius);
+    irradiance += intensity / (d * d);
+  }
+  return kAlbedo / kPiD * irradiance;
+}
+
+void scale_light(Light& light, float k) {
+  std::visit([k](auto& s) {
+    using T = std::decay_t<decltype(s)>;
+    if constexpr (std::is_same_v<T, PointLight> || std::is_same_v<T, SpotLight>) s.power *= k;
+    else if constexpr (std::is_same_v<T, DirectionalLight>) s.intensity *= k;
+  }, light.source);
+}
+
+void add_default_rig(Scene& scene, const Sphere& sphere) {
   // A three-point rig in the camera's frame: a warm key above-left of the camera, a cool dim fill
   // from the right, a rim from behind to separate the silhouette. Powers scale with distance², so
   // the exposure is the same for a model in millimetres or in kilometres.
-  const Sphere sphere = world_bounding_sphere(scene);
   const double radius = sphere.radius > 0.0 ? sphere.radius : 1.0;
   const DVec3 eye(scene.camera.eye), center = sphere.center;
   const DVec3 back = glm::normalize(eye - center);
@@ -90,6 +128,49 @@ Scene scene_from_model(const std::string& path) {
   scene.lights.push_back(Light{rig_light(at(-0.7, 0.8, 0.9), center, 0.75, Vec3(1.0f, 0.96f, 0.9f))});
   scene.lights.push_back(Light{rig_light(at(1.0, 0.1, 0.6), center, 0.22, Vec3(0.85f, 0.9f, 1.0f))});
   scene.lights.push_back(Light{rig_light(at(0.3, 0.9, -1.0), center, 0.45, Vec3(1.0f))});
+}
+
+}  // namespace
+
+void light_model_scene(Scene& scene, std::vector<Light> file_lights) {
+  const Sphere sphere = world_bounding_sphere(scene);
+  if (file_lights.empty()) {
+    add_default_rig(scene, sphere);
+    return;
+  }
+  // Model files disagree about light units (KHR_lights_punctual's candela and lux, exporters' watts):
+  // keep the file's lights, but bring a model they would leave black or blown out to a visible exposure.
+  const double radiance = estimated_radiance(file_lights, sphere);
+  if (!(radiance > 1e-12) || !std::isfinite(radiance)) {
+    scene.warnings.push_back(scene.name + ": the file's lights do not reach the model; using the default lights instead");
+    add_default_rig(scene, sphere);
+    return;
+  }
+  if (radiance < kTargetRadiance / 8.0 || radiance > kTargetRadiance * 8.0) {
+    const auto k = static_cast<float>(kTargetRadiance / radiance);
+    for (Light& light : file_lights) scale_light(light, k);
+    scene.warnings.push_back(fmt::format("{}: the file's {} lights would give radiance {:.3g} on the model; scaled by {:.3g} to expose it",
+                                         scene.name, file_lights.size(), radiance, k));
+  }
+  for (Light& light : file_lights) scene.lights.push_back(std::move(light));
+}
+
+Scene scene_from_model(const std::string& path) {
+  ModelData model = load_model(path);
+  Scene scene;
+  scene.name = path;
+  scene.materials = std::move(model.materials);
+  scene.warnings = std::move(model.warnings);
+  // The model is always framed: a file's own cameras often look at a part of it, or at nothing
+  // (they are in ModelData::cameras, and `shadelab info` lists them).
+  scene.settings.two_sided = model.two_sided;
+  const Mat4 placement = model.z_up ? rotate(-90.0f, Vec3(1.0f, 0.0f, 0.0f)) : Mat4(1.0f);  // +Z up -> +Y up
+  for (std::size_t i = 0; i < model.meshes.size(); ++i) {
+    scene.objects.push_back(Object{static_cast<std::uint32_t>(scene.meshes.size()), model.mesh_materials[i], placement});
+    scene.meshes.push_back(std::move(model.meshes[i]));
+  }
+  frame_camera(scene);
+  light_model_scene(scene, std::move(model.lights));
   return scene;
 }
 

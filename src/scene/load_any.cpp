@@ -15,13 +15,12 @@ Scene load_any(const std::string& name_or_path) {
   std::string ext = std::filesystem::path(name_or_path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".json") return load_scene_file(name_or_path);
-  // load_model says which model formats are not supported yet.
-  if (ext == ".obj" || ext == ".gltf" || ext == ".glb" || ext == ".stl" || ext == ".ply") return scene_from_model(name_or_path);
+  if (is_model_file(name_or_path)) return scene_from_model(name_or_path);
 
   std::string names;
   for (const std::string& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
   throw InputError(name_or_path, "",
-                   "expected a scene file (.json), a model file (.obj) or one of the built-in scenes: " + names);
+                   "expected a scene file (.json), a model file (.obj, .gltf, .glb, .stl, .ply) or one of the built-in scenes: " + names);
 }
 
 }  // namespace shadelab

@@ -1,7 +1,9 @@
 // src/scene/obj_loader.cpp — Wavefront .obj models with their .mtl materials (via tinyobjloader).
 //
 // tinyobj gives one index triple (position, uv, normal) per face corner; we weld equal triples into
-// one vertex and split the faces into one Mesh per material, since a Mesh carries one material.
+// one vertex and split the faces into one Mesh per (object or group, material), since a Mesh carries
+// one material. tinyobj triangulates n-gons and resolves negative (relative) indices. Normals the file
+// lacks are left zero here: finish_model gives them crease-angle smooth normals (60°).
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -15,18 +17,14 @@
 #include <tiny_obj_loader.h>
 
 #include "shadelab/core/error.hpp"
+#include "scene/model_loaders.hpp"
+#include "shadelab/image/encode.hpp"
 #include "shadelab/scene/load.hpp"
 
 namespace shadelab {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -93,23 +91,34 @@ Material convert_material(const tinyobj::material_t& m, const fs::path& folder, 
 // The faces of one material, welded as they arrive.
 struct MeshBuilder {
   Mesh mesh;
+  std::string name;
   std::map<std::tuple<int, int, int>, std::uint32_t> vertex_of;
-  std::vector<bool> has_normal;
   bool any_uv = false;
 };
 
+// tinyobj reads bytes; a UTF-16 file would come out as an empty or garbled model.
+void check_encoding(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char bom[2] = {0, 0};
+  in.read(reinterpret_cast<char*>(bom), 2);
+  if ((bom[0] == 0xFE && bom[1] == 0xFF) || (bom[0] == 0xFF && bom[1] == 0xFE))
+    throw InputError(path, "", "the file is UTF-16 encoded (expected ASCII or UTF-8 text)");
+}
+
+// tinyobj fills colours with white where a `v` line has none: keep them only if some vertex has one.
+bool has_vertex_colors(const tinyobj::attrib_t& attrib) {
+  return std::any_of(attrib.colors.begin(), attrib.colors.end(), [](tinyobj::real_t c) { return c != 1.0f; });
+}
+
 }  // namespace
 
-ModelData load_model(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".gltf" || ext == ".glb" || ext == ".stl" || ext == ".ply")
-    throw InputError(path, "", fmt::format("the {} format is not supported yet (expected a .obj file)", ext));
-  if (ext != ".obj") throw InputError(path, "", "expected a model file (.obj)");
-  if (!fs::is_regular_file(path)) throw InputError(path, "", "model file not found");
+namespace detail {
 
+ModelData load_obj(const std::string& path) {
+  check_encoding(path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
-  config.vertex_color = false;
+  config.vertex_color = true;
   config.mtl_search_path = fs::path(path).parent_path().string();
   if (config.mtl_search_path.empty()) config.mtl_search_path = ".";
   tinyobj::ObjReader reader;
@@ -130,17 +139,25 @@ ModelData load_model(const std::string& path) {
   for (const std::string& e : split_lines(reader.Error())) model.warnings.push_back(fmt::format("{}: {}", path, e));
 
   const fs::path folder = mtl_folder(path);
-  for (const tinyobj::material_t& m : reader.GetMaterials()) model.materials.push_back(convert_material(m, folder, model.warnings));
+  for (const tinyobj::material_t& m : reader.GetMaterials()) {
+    model.materials.push_back(convert_material(m, folder, model.warnings));
+    for (const std::string* map : {&model.materials.back().front.diffuse_map, &model.materials.back().front.bump_map,
+                                   &model.materials.back().front.normal_map})
+      if (!map->empty() && std::find(model.textures.begin(), model.textures.end(), *map) == model.textures.end())
+        model.textures.push_back(*map);
+  }
 
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const int position_count = static_cast<int>(attrib.vertices.size() / 3);
   const int normal_count = static_cast<int>(attrib.normals.size() / 3);
   const int uv_count = static_cast<int>(attrib.texcoords.size() / 2);
   const int material_count = static_cast<int>(model.materials.size());
+  const bool colors = has_vertex_colors(attrib) && attrib.colors.size() == attrib.vertices.size();
 
-  // Faces without a (known) material share one default material at index material_count.
-  std::map<int, MeshBuilder> builders;
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+  // Faces without a (known) material get index material_count: finish_model gives them a default one.
+  std::map<std::pair<std::size_t, int>, MeshBuilder> builders;
+  for (std::size_t s = 0; s < reader.GetShapes().size(); ++s) {
+    const tinyobj::shape_t& shape = reader.GetShapes()[s];
     std::size_t corner = 0;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       const std::size_t n = shape.mesh.num_face_vertices[f];
@@ -150,7 +167,10 @@ ModelData load_model(const std::string& path) {
       }
       int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
       if (material < 0 || material >= material_count) material = material_count;
-      MeshBuilder& b = builders[material];
+      MeshBuilder& b = builders[{s, material}];
+      if (b.name.empty())
+        b.name = (shape.name.empty() ? std::string("(unnamed)") : shape.name) +
+                 (material < material_count ? " / " + model.materials[static_cast<std::size_t>(material)].name : "");
       for (std::size_t k = 0; k < 3; ++k, ++corner) {
         const tinyobj::index_t idx = shape.mesh.indices[corner];
         if (idx.vertex_index < 0 || idx.vertex_index >= position_count)
@@ -172,10 +192,12 @@ ModelData load_model(const std::string& path) {
             const auto* q = &attrib.normals[3 * static_cast<std::size_t>(idx.normal_index)];
             normal = Vec3(q[0], q[1], q[2]);
           }
-          const float length = glm::length(normal);
-          const bool usable = std::isfinite(length) && length > 0.0f;
-          b.mesh.normals.push_back(usable ? normal / length : Vec3(0.0f));
-          b.has_normal.push_back(usable);
+          b.mesh.normals.push_back(normal);  // zero where the file has none: finish_model fills it in
+          if (colors) {
+            const auto* c = &attrib.colors[3 * static_cast<std::size_t>(idx.vertex_index)];
+            // Written by hand or by tools as display values: decoded from sRGB, like PLY colours.
+            b.mesh.colors.push_back(Vec3(srgb_to_linear(c[0]), srgb_to_linear(c[1]), srgb_to_linear(c[2])));
+          }
           Vec2 uv(0.0f);
           if (idx.texcoord_index >= 0) {
             const auto* t = &attrib.texcoords[2 * static_cast<std::size_t>(idx.texcoord_index)];
@@ -191,26 +213,14 @@ ModelData load_model(const std::string& path) {
   }
   if (builders.empty()) throw InputError(path, "", "the model has no triangles (expected faces: f lines)");
 
-  bool needs_default = false;
-  for (auto& [material, b] : builders) {
-    // Where the file gives no normals, smooth ones; where it does, its own.
-    if (std::find(b.has_normal.begin(), b.has_normal.end(), false) != b.has_normal.end()) {
-      const std::vector<Vec3> given = b.mesh.normals;
-      compute_smooth_normals(b.mesh);
-      for (std::size_t v = 0; v < given.size(); ++v)
-        if (b.has_normal[v]) b.mesh.normals[v] = given[v];
-    }
+  for (auto& [key, b] : builders) {
     if (!b.any_uv) b.mesh.uvs.clear();
-    needs_default = needs_default || material == material_count;
     model.meshes.push_back(std::move(b.mesh));
-    model.mesh_materials.push_back(static_cast<std::uint32_t>(material));
-  }
-  if (needs_default) {
-    Material m;
-    m.name = "default";
-    model.materials.push_back(std::move(m));
+    model.mesh_materials.push_back(static_cast<std::uint32_t>(key.second));
+    model.mesh_names.push_back(std::move(b.name));
   }
   return model;
 }
 
+}  // namespace detail
 }  // namespace shadelab

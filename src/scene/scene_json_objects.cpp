@@ -74,21 +74,13 @@ std::uint32_t named_material(const JsonNode& node, const SceneParse& parse) {
                           : fmt::format("unknown material \"{}\" (expected one of {})", name, join(names)));
 }
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 const SceneParse::LoadedModel& load_mesh_file(const JsonNode& node, SceneParse& parse) {
   const std::string written = node.string();
   const std::string path = resolve_path(parse.base_dir, written);
   if (auto it = parse.models.find(path); it != parse.models.end()) return it->second;
 
-  const std::string ext = lower_extension(path);
-  if (ext == ".gltf" || ext == ".glb" || ext == ".stl" || ext == ".ply")
-    node.fail(fmt::format("mesh file \"{}\": the {} format is not supported yet (expected a .obj file)", written, ext));
-  if (ext != ".obj") node.fail(fmt::format("expected a mesh file (.obj), got \"{}\"", written));
+  if (!is_model_file(path))
+    node.fail(fmt::format("expected a mesh file (.obj, .gltf, .glb, .stl, .ply), got \"{}\"", written));
   if (!std::filesystem::is_regular_file(path)) node.fail(fmt::format("mesh file \"{}\" not found", path));
 
   ModelData model = load_model(path);

@@ -80,15 +80,24 @@ TEST(ObjLoader, MtlValuesAreLoaded) {
   EXPECT_TRUE(blue.front.diffuse_map.empty());
 }
 
-TEST(ObjLoader, MissingNormalsBecomeSmoothNormals) {
-  // An octahedron's area-weighted vertex normals are its normalised vertex positions.
+TEST(ObjLoader, MissingNormalsGetCreaseAngleNormals) {
+  // An octahedron's faces meet at 109.5° (their normals 70.5° apart), beyond the 60° crease angle:
+  // every face keeps its own flat normal, so each of the 6 corners splits into 4 vertices.
   const ModelData data = load_model(model("octahedron.obj"));
   ASSERT_EQ(data.meshes.size(), 1u);
   const Mesh& m = data.meshes[0];
-  EXPECT_EQ(m.vertex_count(), 6u);
+  EXPECT_EQ(m.vertex_count(), 24u);
   EXPECT_EQ(m.triangle_count(), 8u);
-  ASSERT_EQ(m.normals.size(), 6u);
-  for (std::size_t v = 0; v < 6; ++v) EXPECT_TRUE(near_vec(m.normals[v], m.positions[v], 1e-6f));
+  ASSERT_EQ(m.normals.size(), 24u);
+  for (std::size_t t = 0; t < m.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(near_vec(m.normals[m.indices[3 * t + k]], face_normal(m, t), 1e-6f));
+  // With a crease angle past 109.5° (all four faces at a corner count) the area-weighted smooth normals
+  // are the normalised positions.
+  Mesh smooth;
+  smooth.positions = m.positions;
+  smooth.indices = m.indices;
+  compute_crease_normals(smooth, 120.0f);
+  for (std::size_t v = 0; v < smooth.vertex_count(); ++v) EXPECT_TRUE(near_vec(smooth.normals[v], smooth.positions[v], 1e-6f));
   // No .mtl: one default (OpenGL) material.
   ASSERT_EQ(data.materials.size(), 1u);
   EXPECT_TRUE(near_vec(data.materials[0].front.diffuse, Vec3(0.8f)));
@@ -115,8 +124,9 @@ TEST(ObjLoader, FileWithoutTrianglesIsAnError) {
 
 TEST(ObjLoader, MissingFileAndOtherFormats) {
   EXPECT_TRUE(test::throws_input_error([] { load_model(model("nope.obj")); }, "", "not found"));
-  EXPECT_TRUE(test::throws_input_error([] { load_model("x.glb"); }, "", "the .glb format is not supported yet"));
-  EXPECT_TRUE(test::throws_input_error([] { load_model("x.stl"); }, "", "not supported yet"));
+  EXPECT_TRUE(test::throws_input_error([] { load_model("x.glb"); }, "", "model file not found"));
+  EXPECT_TRUE(test::throws_input_error([] { load_model("x.stl"); }, "", "model file not found"));
+  EXPECT_TRUE(test::throws_input_error([] { load_model("x.fbx"); }, "", "expected a model file"));
 }
 
 TEST(ObjLoader, NonFinitePositionIsAnError) {

@@ -142,8 +142,8 @@ TEST(SceneJsonErrors, MissingMeshFileNamesItsPath) {
 }
 
 TEST(SceneJsonErrors, UnsupportedMeshFormat) {
-  EXPECT_TRUE(rejects(R"({"objects": [{"mesh": "car.gltf"}]})", "objects[0].mesh", "the .gltf format is not supported yet"));
-  EXPECT_TRUE(rejects(R"({"objects": [{"mesh": "car.PLY"}]})", "objects[0].mesh", "not supported yet"));
+  EXPECT_TRUE(rejects(R"({"objects": [{"mesh": "car.gltf"}]})", "objects[0].mesh", "not found"));
+  EXPECT_TRUE(rejects(R"({"objects": [{"mesh": "car.PLY"}]})", "objects[0].mesh", "not found"));
   EXPECT_TRUE(rejects(R"({"objects": [{"mesh": "car.txt"}]})", "objects[0].mesh", "expected a mesh file"));
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "shadelab/image/image.hpp"
 #include "shadelab/scene/scene.hpp"
 
 namespace shadelab {
@@ -16,14 +17,47 @@ Scene load_scene_file(const std::string& path);
 // Parses scene JSON text; `path` names it in errors and anchors relative file paths.
 Scene parse_scene_json(const std::string& text, const std::string& path);
 
-// The meshes and materials of a model file (.obj with its .mtl), in the file's own coordinates.
+// A camera a model file brings (glTF), placed by its node's world transform.
+struct ModelCamera {
+  std::string name;
+  Camera camera;  // perspective or orthographic, as the file says
+};
+
+// The meshes, materials, lights and cameras of a model file: .obj (+ .mtl), .gltf/.glb, .stl, .ply.
+// Meshes are in world space: a glTF node hierarchy's transforms are baked into the positions (and the
+// inverse transpose into the normals), one Mesh per primitive per node that instances it.
 struct ModelData {
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
   std::vector<std::uint32_t> mesh_materials;  // material index per mesh
+  std::vector<std::string> mesh_names;        // per mesh: the object / node / primitive it came from
+  std::vector<Light> lights;                  // world space (glTF KHR_lights_punctual)
+  std::vector<ModelCamera> cameras;           // world space (glTF cameras)
+  // Every texture the materials refer to: a file path, or "embedded:N" for embedded_textures[N]
+  // (images inside a .glb or a data: URI, decoded as stored: 8-bit values / 255, no transfer curve undone).
+  std::vector<std::string> textures;
+  std::vector<Image> embedded_textures;
+  bool two_sided = false;  // some material asks to be lit on both sides (glTF doubleSided)
+  // The file's +Z is up (STL, as CAD and 3D-printing tools write it); scene_from_model turns the model
+  // so that +Z becomes our +Y. The meshes themselves stay in the file's coordinates.
+  bool z_up = false;
   std::vector<std::string> warnings;
 };
 ModelData load_model(const std::string& path);
+bool is_model_file(const std::string& path);  // by extension: .obj .gltf .glb .stl .ply
+
+// What `shadelab info` prints about a loaded model.
+struct ModelStats {
+  std::size_t meshes = 0, triangles = 0, vertices = 0, materials = 0, textures = 0, lights = 0, cameras = 0;
+  std::size_t meshes_with_normals = 0, meshes_with_uvs = 0, meshes_with_colors = 0;
+  Bounds bounds;  // world space
+};
+ModelStats model_stats(const ModelData& model);
+
+// The lights a model scene uses: the file's own, scaled to a visible exposure where the file's
+// units would leave the model black or white (with a warning), or the default rig when it has none.
+// Exposed for tests; scene_from_model calls it.
+void light_model_scene(Scene& scene, std::vector<Light> file_lights);
 
 // A scene around a model file: the model framed by a three-quarter view and lit by a default rig.
 Scene scene_from_model(const std::string& path);

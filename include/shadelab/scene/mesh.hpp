@@ -12,6 +12,7 @@ struct Mesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;    // one unit normal per position (empty until computed)
   std::vector<Vec2> uvs;        // empty, or one per position
+  std::vector<Vec3> colors;     // empty, or one linear RGB vertex colour per position (glTF COLOR_0, PLY, OBJ)
   std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise = front
 
   std::size_t vertex_count() const { return positions.size(); }
@@ -21,6 +22,13 @@ struct Mesh {
 // Area-weighted smooth vertex normals: each vertex gets the normalised sum of the cross products
 // (un-normalised face normals, |e1 × e2| = 2·area) of the triangles around it.
 void compute_smooth_normals(Mesh& mesh);
+
+// Smooth normals that keep hard edges: each triangle corner gets the area-weighted sum of the faces
+// around its position (vertices at equal positions count as one) whose unit normals are within
+// `crease_degrees` of its own face's; a vertex whose corners end up with different normals is split,
+// so a cube gets 24 vertices (3 normals per corner) and a fine sphere stays smooth. Where `keep` is
+// non-empty, vertices with keep[v] true keep their normal and are not split (a file's own normals).
+void compute_crease_normals(Mesh& mesh, float crease_degrees = 60.0f, const std::vector<bool>& keep = {});
 
 // The unit geometric normal of triangle `t`, from its counter-clockwise winding.
 Vec3 face_normal(const Mesh& mesh, std::size_t t);

@@ -1,0 +1,48 @@
+// `shadelab info FILE`: the real binary prints a model's counts, world bounds and warnings (exit 0),
+// and a bad file as one line with exit code 2.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "support/support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using shadelab::test::quote;
+using shadelab::test::run_shadelab;
+
+bool has(const std::string& output, const std::string& needle) { return output.find(needle) != std::string::npos; }
+
+TEST(Info, PrintsCountsAndBounds) {
+  const auto r = run_shadelab("info " + quote(shadelab::test::data_path("models/octahedron.obj").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "meshes:    1\n")) << r.output;
+  EXPECT_TRUE(has(r.output, "triangles: 8\n")) << r.output;
+  EXPECT_TRUE(has(r.output, "vertices:  24\n")) << "crease-angle normals split the corners: " << r.output;
+  EXPECT_TRUE(has(r.output, "materials: 1\n")) << r.output;
+  EXPECT_TRUE(has(r.output, "lights:    0\n")) << r.output;
+  EXPECT_TRUE(has(r.output, "cameras:   0\n")) << r.output;
+  EXPECT_TRUE(has(r.output, "bounds:    min (-1, -1, -1) max (1, 1, 1) size (2, 2, 2)")) << r.output;
+  EXPECT_TRUE(has(r.output, "warnings:  0\n")) << r.output;
+}
+
+TEST(Info, ListsWarnings) {
+  const auto r = run_shadelab("info " + quote(shadelab::test::data_path("models/missing_mtl.obj").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "warning: ")) << r.output;
+  EXPECT_TRUE(has(r.output, "does_not_exist.mtl")) << r.output;
+}
+
+TEST(Info, BadFileIsOneLineAndExitTwo) {
+  const fs::path dir = shadelab::test::output_dir();
+  std::ofstream(dir / "broken.gltf") << "{ not json";
+  for (const std::string& file : {(dir / "broken.gltf").string(), (dir / "missing.stl").string(), (dir / "x.txt").string()}) {
+    const auto r = run_shadelab("info " + quote(file));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_TRUE(has(r.output, "shadelab info: ")) << r.output;
+  }
+}
+
+}  // namespace
