@@ -1,6 +1,13 @@
 # Benchmarks (Google Benchmark). Debian builds libbenchmark without NDEBUG, so it prints a
 # "Library was built as DEBUG" warning; the timings of shadelab's own (Release) code are still valid.
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(shadelab_bench ${bench_sources})
+add_executable(shadelab_bench render_bench.cpp)
 target_link_libraries(shadelab_bench PRIVATE shadelab benchmark::benchmark_main)
 shadelab_warnings(shadelab_bench)
+
+# The same frame through Mesa's llvmpipe (OSMesa), side by side with shadelab's rasterizer.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+if(OSMESA_FOUND)
+  add_executable(shadelab_bench_llvmpipe llvmpipe_bench.cpp)
+  target_link_libraries(shadelab_bench_llvmpipe PRIVATE shadelab benchmark::benchmark_main PkgConfig::OSMESA)
+  shadelab_warnings(shadelab_bench_llvmpipe)
+endif()
