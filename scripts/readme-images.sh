@@ -14,3 +14,13 @@ mkdir -p "$out"
 "$bin" render cornell --width 360 --height 360 -o "$out/cornell-raster.png"
 "$bin" render cornell --width 360 --height 360 --backend ray --shadows -o "$out/cornell-ray-shadows.png"
 "$bin" render cornell --width 360 --height 360 --backend path --spp "${CORNELL_SPP:-1024}" -o "$out/cornell-path.png"
+# Thumbnails of model files straight from the command line (Debian's assimp-testmodels corpus):
+# framed to fill the picture, 16 samples per pixel, on a neutral grey that reads on light and dark pages.
+models="${SHADELAB_MODELS:-/usr/share/assimp/models}"
+thumbs="$out/thumbnails"
+mkdir -p "$thumbs"
+thumb=(--width 256 --height 192 --samples 16 --background 0.2 0.2 0.22 -q)
+"$bin" render "$models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb" "${thumb[@]}" -o "$thumbs/2CylinderEngine-glb.png"
+"$bin" render "$models/glTF/CesiumMilkTruck/CesiumMilkTruck.gltf" "${thumb[@]}" -o "$thumbs/CesiumMilkTruck-gltf.png"
+"$bin" render "$models/PLY/Wuson.ply" "${thumb[@]}" --azimuth 215 -o "$thumbs/Wuson-ply.png"
+"$bin" render "$models/STL/Spider_binary.stl" "${thumb[@]}" --azimuth 215 --elevation 30 -o "$thumbs/Spider-stl.png"

@@ -40,6 +40,13 @@ void check_output_path(const std::string& output) {
   image_format_for(output);  // fail on an unknown extension before spending time on a render
 }
 
+// Coverage needs a format with an alpha channel.
+void check_output_alpha(const RenderSettings& settings, const std::string& output) {
+  const ImageFormat format = image_format_for(output);
+  if (settings.transparent && (format == ImageFormat::ppm || format == ImageFormat::pfm))
+    throw InputError(output, "--transparent", "needs an output format with alpha (.png or .exr); .ppm and .pfm have none");
+}
+
 }  // namespace
 
 void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
@@ -61,9 +68,56 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.samples_per_pixel) s.samples_per_pixel = *o.samples_per_pixel;
   if (o.seed) s.seed = *o.seed;
   if (o.max_depth) s.max_depth = *o.max_depth;
+  if (o.samples) {
+    if (supersampling_grid(*o.samples) == 0)
+      throw InputError({}, "--samples",
+                       fmt::format("{} is not a perfect square; expected 1, 4, 9, 16, ... up to {} (a √N × √N grid per pixel)",
+                                   *o.samples, kMaxSamples));
+    s.samples = *o.samples;
+  }
+  if (o.transparent) s.transparent = *o.transparent;
 }
 
-void apply_view(const ViewOptions& view, Scene& scene) {
+std::optional<ViewDirection> view_direction(const ViewOptions& view) {
+  if (view.view) {
+    if (view.azimuth || view.elevation)
+      throw InputError({}, "--view", "give either --view or --azimuth/--elevation, not both");
+    if (auto named = named_view(*view.view)) return named;
+    throw InputError({}, "--view", fmt::format("'{}' is not a view; expected one of {}", *view.view, named_view_list()));
+  }
+  if (!view.azimuth && !view.elevation) return std::nullopt;
+  return ViewDirection{view.azimuth.value_or(kThreeQuarterView.azimuth), view.elevation.value_or(kThreeQuarterView.elevation)};
+}
+
+Scene load_viewed_scene(const std::string& name, const ViewOptions& view, const SettingsOverrides& overrides) {
+  const std::optional<ViewDirection> direction = view_direction(view);
+  const bool model = !is_builtin_scene(name) && is_model_file(name);
+  if (view.camera_from_file) {
+    if (direction)
+      throw InputError({}, "--camera-from-file", "cannot be combined with --view, --azimuth or --elevation: the file's camera sets the view");
+    if (view.orthographic)
+      throw InputError({}, "--camera-from-file", "cannot be combined with --ortho: the file's camera sets the projection");
+    if (!model) throw InputError(name, "--camera-from-file", "needs a model file with a camera (.gltf, .glb)");
+  }
+  // Framing fits the picture that will be rendered, so it needs the final width and height.
+  auto aspect_of = [&](const RenderSettings& s) {
+    return static_cast<double>(overrides.width.value_or(s.width)) / static_cast<double>(overrides.height.value_or(s.height));
+  };
+  Scene scene;
+  if (model) {
+    ModelFraming framing;
+    framing.direction = direction.value_or(kThreeQuarterView);
+    framing.projection = view.orthographic ? Projection::orthographic : Projection::perspective;
+    framing.aspect = aspect_of(RenderSettings{});
+    framing.camera_from_file = view.camera_from_file;
+    scene = scene_from_model(name, framing);
+  } else {
+    scene = load_any(name);
+    if (direction) {
+      if (view.orthographic) scene.camera.projection_type = Projection::orthographic;
+      frame_camera(scene, *direction, aspect_of(scene.settings));
+    }
+  }
   const std::size_t triangles = scene.triangle_count();
   if (view.max_triangles && triangles > *view.max_triangles)
     throw InputError(scene.name, "", fmt::format("{} triangles is over the budget of --max-triangles {}", triangles,
@@ -74,6 +128,7 @@ void apply_view(const ViewOptions& view, Scene& scene) {
     c.height = 2.0f * glm::length(c.target - c.eye) * std::tan(radians(c.fov_y) * 0.5f);
     c.projection_type = Projection::orthographic;
   }
+  return scene;
 }
 
 namespace {
@@ -84,7 +139,7 @@ extern "C" void on_interrupt(int) { interrupted.store(true); }
 // The path tracer writes its picture as it goes (each write atomic), so a long render stopped by
 // Ctrl-C, or killed, still leaves a valid image; Ctrl-C also stops it cleanly at the next progress call.
 PathStats render_path_progressively(const Scene& scene, const RenderSettings& settings, const std::string& output,
-                                    bool quiet) {
+                                    bool quiet, std::optional<double> max_seconds, bool& over_time) {
   validate_settings(settings);
   const EncodeSettings encode{settings.exposure, settings.output};
   const bool live = !quiet && isatty(STDERR_FILENO);
@@ -99,11 +154,17 @@ PathStats render_path_progressively(const Scene& scene, const RenderSettings& se
                    settings.samples_per_pixel,
                    static_cast<double>(samples_done) * settings.width * settings.height / std::max(s, 1e-9) / 1e6);
     }
+    if (max_seconds && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= *max_seconds) {
+      over_time = true;
+      return false;
+    }
     return !interrupted.load();
   };
+  PathProgressOptions every;
+  if (max_seconds) every.every_seconds = std::clamp(*max_seconds / 8.0, 0.05, every.every_seconds);
   PathResult result;
   try {
-    result = render_path(scene, settings, progress);
+    result = render_path(scene, settings, progress, every);
   } catch (...) {
     std::signal(SIGINT, previous);
     throw;
@@ -119,20 +180,22 @@ PathStats render_path_progressively(const Scene& scene, const RenderSettings& se
 int render_command(const RenderOptions& options) {
   check_output_path(options.output);
   const auto start = std::chrono::steady_clock::now();
-  Scene scene = load_any(options.scene);
-  apply_view(options.view, scene);
+  Scene scene = load_viewed_scene(options.scene, options.view, options.settings);
   RenderSettings settings = scene.settings;
   apply_overrides(options.settings, settings);
+  check_output_alpha(settings, options.output);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
   std::string extra;
-  bool stopped = false;
+  bool stopped = false, over_time = false;
   if (settings.backend == Backend::path) {
-    const PathStats stats = render_path_progressively(scene, settings, options.output, options.quiet);
-    extra = fmt::format(", {} samples per pixel, {:.2f} M samples/s", stats.samples_per_pixel,
-                        stats.samples_per_second / 1e6);
-    stopped = stats.stopped;
+    const PathStats stats =
+        render_path_progressively(scene, settings, options.output, options.quiet, options.max_seconds, over_time);
+    extra = fmt::format(", {} samples per pixel{}, {:.2f} M samples/s", stats.samples_per_pixel,
+                        over_time ? " (the --max-seconds budget)" : "", stats.samples_per_second / 1e6);
+    stopped = stats.stopped && !over_time;
   } else {
     write_image(options.output, render(scene, settings), EncodeSettings{settings.exposure, settings.output});
+    if (settings.samples > 1) extra = fmt::format(", {} samples per pixel", settings.samples);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.quiet || stopped)

@@ -15,6 +15,7 @@
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/core/math.hpp"
+#include "shadelab/scene/framing.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "shadelab/scene/settings.hpp"
 
@@ -22,9 +23,9 @@ namespace shadelab::cli {
 
 // A command line's settings: each one given overrides the scene's own.
 struct SettingsOverrides {
-  std::optional<int> width, height, threads, samples_per_pixel, max_depth;
+  std::optional<int> width, height, threads, samples_per_pixel, max_depth, samples;
   std::optional<std::uint64_t> seed;
-  std::optional<bool> shadows;
+  std::optional<bool> shadows, transparent;
   std::optional<std::string> lighting, shading, backend, cull, encoding;
   std::optional<Vec3> ambient, background;
   std::optional<bool> local_viewer, two_sided;
@@ -34,19 +35,29 @@ struct SettingsOverrides {
 // Applies `overrides` to `settings`; throws InputError naming the flag for a bad value.
 void apply_overrides(const SettingsOverrides& overrides, RenderSettings& settings);
 
-// How to look at and budget a scene: applied after loading, before rendering.
+// How to look at and budget a scene.
 struct ViewOptions {
-  bool orthographic = false;               // keep the view, switch to glOrtho with the same framing
+  bool orthographic = false;               // glOrtho; without a new view direction, with the same framing
   std::optional<std::size_t> max_triangles;  // refuse scenes larger than this
+  std::optional<std::string> view;         // front, back, left, right, top, bottom, iso (framing.hpp)
+  std::optional<double> azimuth, elevation;  // degrees; either alone keeps the other's default
+  bool camera_from_file = false;           // a model file's first camera
 };
-// Applies `view` to a loaded scene; throws InputError when the scene is over budget.
-void apply_view(const ViewOptions& view, Scene& scene);
+// The direction `view` asks to frame from, if any; throws InputError for an unknown name or for
+// --view together with --azimuth/--elevation.
+std::optional<ViewDirection> view_direction(const ViewOptions& view);
+// Loads what the user named and points its camera as `view` says, for a picture of `aspect`
+// (width/height): a model file is framed (or seen through its own camera) and lit around that camera;
+// a scene file or built-in keeps its camera unless a direction is given, which re-frames it. Throws
+// InputError when the scene is over budget or the options do not fit the scene.
+Scene load_viewed_scene(const std::string& name, const ViewOptions& view, const SettingsOverrides& overrides);
 
 struct RenderOptions {
   std::string scene = "showcase";
   std::string output;
   SettingsOverrides settings;
   ViewOptions view;
+  std::optional<double> max_seconds;  // the path tracer stops (a valid picture) after this long
   bool quiet = false;
 };
 int render_command(const RenderOptions& options);

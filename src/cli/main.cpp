@@ -75,6 +75,12 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
   optional_option(app, "--seed", s.seed, "path tracer: random seed (the same seed gives the same image)");
   optional_option(app, "--max-depth", s.max_depth, "path tracer: path length (1 = direct light only)")
       ->check(CLI::Range(1, 1024));
+  optional_option(app, "--samples", s.samples,
+                  "anti-aliasing: samples per pixel on a regular grid, a perfect square (1, 4, 9, 16, ...); "
+                  "raster and ray (the path tracer's --spp already anti-alias)")
+      ->check(CLI::Range(1, shadelab::kMaxSamples));
+  app.add_flag_function("--transparent,!--opaque", [&s](std::int64_t n) { s.transparent = n > 0; },
+                        "alpha 0 where nothing was hit (PNG RGBA, EXR); not for .ppm or .pfm");
 }
 
 }  // namespace
@@ -93,6 +99,19 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--ortho", render.view.orthographic, "orthographic camera with the same framing");
   optional_option(*render_cmd, "--max-triangles", render.view.max_triangles,
                   "refuse scenes with more triangles than this (a size budget)");
+  optional_option(*render_cmd, "--max-seconds", render.max_seconds,
+                  "path tracer: stop after this long with the samples done so far (a time budget)")
+      ->check(kFinite & CLI::PositiveNumber);
+  optional_option(*render_cmd, "--view", render.view.view,
+                  "frame the model from front (+Z), back, left, right (+X), top (+Y), bottom or iso");
+  optional_option(*render_cmd, "--azimuth", render.view.azimuth,
+                  "frame the model from this azimuth, degrees around +Y from +Z toward +X (default 35)")
+      ->check(kFinite);
+  optional_option(*render_cmd, "--elevation", render.view.elevation,
+                  "frame the model from this elevation, degrees above the ground plane (default 25)")
+      ->check(kFinite & CLI::Range(-90.0, 90.0));
+  render_cmd->add_flag("--camera-from-file", render.view.camera_from_file,
+                       "look through the model file's first camera (glTF) instead of framing it");
   add_settings_flags(*render_cmd, render.settings);
 
   shadelab::cli::SheetOptions sheet;

@@ -8,7 +8,9 @@
 #include "shadelab/raster/pipeline.hpp"
 #include "shadelab/raster/shaders.hpp"
 #include "shadelab/raster/shadowed_shaders.hpp"
+#include "shadelab/raster/textured_shaders.hpp"
 #include "shadelab/shading/lighting.hpp"
+#include "shadelab/shading/surface.hpp"
 
 namespace shadelab {
 
@@ -51,9 +53,28 @@ void draw_object(const ObjectUniforms& u, const RenderSettings& settings, const 
   }
 }
 
+// An object with maps or vertex colours: the textured shaders (textured_shaders.hpp), shadows or not.
+void draw_textured_object(const ObjectUniforms& u, const TextureUniforms& t, const RenderSettings& settings,
+                          const MeshView& mesh, RenderTarget& target, const DrawOptions& options) {
+  switch (settings.shading) {
+    case ShadingModel::flat:
+      if (settings.lighting == LightingModel::gl) draw(TexturedGouraudShader{u, t, true}, mesh, target, options);
+      else draw(TexturedFlatShader{u, t}, mesh, target, options);
+      return;
+    case ShadingModel::gouraud: draw(TexturedGouraudShader{u, t, false}, mesh, target, options); return;
+    case ShadingModel::phong: draw(TexturedPhongShader{u, t}, mesh, target, options); return;
+  }
+}
+
 }  // namespace
 
 Image render_raster(const Scene& scene, const RenderSettings& settings, const ShadowMapOptions& shadow_options) {
+  // Every texture is read before the first pixel: a bad file fails the render up front.
+  return render_raster(scene, settings, load_textures(scene), shadow_options);
+}
+
+Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                    const ShadowMapOptions& shadow_options) {
   RenderTarget target(settings.width, settings.height, settings.background);
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   const Mat4 view_projection = scene.camera.projection(aspect) * scene.camera.view();
@@ -79,16 +100,33 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Sh
   options.threads = settings.threads;
   for (const Object& object : scene.objects) {
     const Mesh& mesh = scene.meshes[object.mesh];
-    // A mesh without normals gets smooth ones here rather than shading as NaN.
-    std::optional<Mesh> with_normals;
-    if (mesh.normals.size() != mesh.positions.size()) {
-      with_normals = mesh;
-      compute_smooth_normals(*with_normals);
+    const MaterialTextures& object_textures = textures.of(object.material);
+    const bool textured = needs_texturing(object_textures, mesh);
+    // A mesh without normals gets smooth ones here rather than shading as NaN; a normal-mapped one
+    // without tangents gets them too (Phong shading is the only one that reads them).
+    const bool wants_tangents = textured && settings.shading == ShadingModel::phong && object_textures.needs_tangents() &&
+                                mesh.tangents.size() != mesh.positions.size() && mesh.uvs.size() == mesh.positions.size();
+    std::optional<Mesh> completed;
+    if (mesh.normals.size() != mesh.positions.size() || wants_tangents) {
+      completed = mesh;
+      if (completed->normals.size() != completed->positions.size()) compute_smooth_normals(*completed);
+      if (wants_tangents) compute_tangents(*completed);
     }
     const ObjectUniforms u =
         make_object_uniforms(view_projection, object.transform, context, scene.materials[object.material]);
-    draw_object(u, settings, view_of(with_normals ? *with_normals : mesh), target, options, maps ? &*maps : nullptr);
+    const MeshView view = view_of(completed ? *completed : mesh);
+    if (textured) {
+      const TextureUniforms t{&object_textures, maps ? &*maps : nullptr, settings.width, settings.height};
+      draw_textured_object(u, t, settings, view, target, options);
+    } else {
+      draw_object(u, settings, view, target, options, maps ? &*maps : nullptr);
+    }
     options.first_primitive_id += static_cast<std::uint32_t>(mesh.triangle_count());
+  }
+  // Coverage for a transparent picture: drawn where a fragment passed the depth test (cleared to 1, GL_LESS).
+  if (settings.transparent) {
+    target.colour.alpha.resize(target.depth.size());
+    for (std::size_t i = 0; i < target.depth.size(); ++i) target.colour.alpha[i] = target.depth[i] < 1.0f ? 1.0f : 0.0f;
   }
   return std::move(target.colour);
 }

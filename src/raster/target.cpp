@@ -45,6 +45,12 @@ void validate_mesh_view(const MeshView& mesh) {
   if (!mesh.uvs.empty() && mesh.uvs.size() != n)
     throw InputError("mesh has " + std::to_string(mesh.uvs.size()) + " texture coordinates for " +
                      std::to_string(n) + " positions; expected none or one per position");
+  if (!mesh.colors.empty() && mesh.colors.size() != n)
+    throw InputError("mesh has " + std::to_string(mesh.colors.size()) + " vertex colours for " + std::to_string(n) +
+                     " positions; expected none or one per position");
+  if (!mesh.tangents.empty() && mesh.tangents.size() != n)
+    throw InputError("mesh has " + std::to_string(mesh.tangents.size()) + " tangents for " + std::to_string(n) +
+                     " positions; expected none or one per position");
   if (mesh.indices.size() % 3 != 0)
     throw InputError("mesh has " + std::to_string(mesh.indices.size()) +
                      " indices; expected a multiple of 3 (three per triangle)");

@@ -12,6 +12,7 @@
 #include "shadelab/core/parallel.hpp"
 #include "shadelab/ray/ray_caster.hpp"
 #include "shadelab/ray/world.hpp"
+#include "shadelab/shading/surface.hpp"
 #include "sampling.hpp"
 
 namespace shadelab {
@@ -33,7 +34,7 @@ struct Brdf {
   bool scatters = false;
 };
 
-Brdf make_brdf(const SurfaceMaterial& m) {
+Brdf make_brdf(const SurfaceColours& m) {
   Brdf b;
   b.diffuse = glm::max(m.diffuse, Vec3(0.0f));
   b.specular = glm::max(m.specular, Vec3(0.0f));
@@ -80,16 +81,25 @@ struct PathTracer {
   WorldGeometry world;
   std::vector<ShadingLight> lights;
   std::vector<Brdf> front, back;  // per material; back = front without two_sided, but without emission
+  // Textures (surface.hpp): the albedo ρd (and ρa, unused here) times the diffuse texel and the vertex
+  // colour, the shading normal bumped / normal-mapped, at every hit; the mip level from the primary
+  // ray's differentials at the first hit, level 0 (bilinear) after a bounce.
+  TextureSet textures;
+  std::vector<std::uint8_t> textured_object;
+  CameraDifferentials differentials;
   // Emissive triangles, chosen with probability ∝ area × luminance of their brighter side.
   std::vector<std::uint32_t> emitters;
   std::vector<float> emitter_cdf;
   std::vector<float> emitter_area_pdf;  // per triangle: P(choose it)/area, 0 if it does not emit
 
   PathTracer(const Scene& s, const RenderSettings& rs)
-      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(lights_for_global_illumination(s.lights))) {
+      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(lights_for_global_illumination(s.lights))),
+        textures(load_textures(s)), differentials(camera_differentials(s.camera, rs.width, rs.height)) {
+    for (const Object& o : scene.objects)
+      textured_object.push_back(o.mesh < scene.meshes.size() && needs_texturing(textures.of(o.material), scene.meshes[o.mesh]));
     for (const Material& m : scene.materials) {
-      front.push_back(make_brdf(m.front));
-      back.push_back(make_brdf(settings.two_sided ? m.back : m.front));
+      front.push_back(make_brdf(colours_of(m.front)));
+      back.push_back(make_brdf(colours_of(settings.two_sided ? m.back : m.front)));
       // An area light emits from its front; from its back only with two_sided (the back material's Le).
       if (!settings.two_sided) back.back().emission = Vec3(0.0f);
     }
@@ -121,6 +131,29 @@ struct PathTracer {
     return back_face ? back[m] : front[m];
   }
 
+  // The textured BRDF (into `out`, emission as `untextured` has it) and shading normal of triangle t at
+  // barycentrics b, from the front-side normal n.
+  Vec3 textured_surface(std::size_t t, Vec3 b, Vec3 p, Vec3 n, bool primary, Vec3 direction, const Brdf& untextured,
+                        Brdf& out) const {
+    const std::uint32_t mi = world.triangle_material[t];
+    const bool back_side = settings.two_sided && glm::dot(world.geometric_normals[t], direction) > 0.0f;
+    const Material& m = scene.materials[mi];
+    const MaterialTextures& maps = textures.of(mi);
+    SurfaceAttributes a;
+    a.uv = world.uv_at(t, b);
+    if (primary) a.footprint = hit_footprint(differentials, world, t, p);
+    const UvFrame frame = uv_frame(world.positions[world.vertex(t, 0)], world.positions[world.vertex(t, 1)],
+                                   world.positions[world.vertex(t, 2)], world.uv(t, 0), world.uv(t, 1), world.uv(t, 2));
+    a.dp_du = frame.dp_du;
+    a.dp_dv = frame.dp_dv;
+    a.tangent = world.tangent_at(t, b);
+    a.colour = world.color_at(t, b);
+    const TexturedSide side = back_side ? apply_textures(m.back, maps.back, a, n) : apply_textures(m.front, maps.front, a, n);
+    out = make_brdf(side.colours);
+    out.emission = untextured.emission;
+    return side.normal;
+  }
+
   bool visible(Vec3 from, Vec3 to, Vec3 ng_from, Vec3 ng_to, float mag_from, float mag_to,
                std::uint64_t& rays) const {
     const Vec3 o = offset_ray_origin(from, ng_from, to - from, mag_from);
@@ -145,14 +178,22 @@ struct PathTracer {
       }
       const std::size_t t = hit.triangle;
       const Vec3 wo = -ray.direction;
-      const Brdf& brdf = side_of(t, ray.direction);
+      const Brdf* side = &side_of(t, ray.direction);
       const Vec3 p = world.position_at(t, hit.barycentric);
       // Both normals on the side the ray came from (a mirrored object's vertex normals point the
       // other way from its winding's, so orient the shading normal by the geometric one).
       Vec3 ng = world.geometric_normals[t];
       if (glm::dot(ng, wo) < 0.0f) ng = -ng;
       Vec3 ns = settings.shading == ShadingModel::flat ? world.flat_normals[t] : world.normal_at(t, hit.barycentric);
-      if (glm::dot(ns, ng) < 0.0f) ns = -ns;
+      const bool flip = glm::dot(ns, ng) < 0.0f;
+      Brdf textured_brdf;
+      if (textured_object[world.triangle_object[t]]) {
+        // The side shade() would pick; the perturbed normal is turned around with the unperturbed one.
+        ns = textured_surface(t, hit.barycentric, p, ns, depth == 0, ray.direction, *side, textured_brdf);
+        side = &textured_brdf;
+      }
+      if (flip) ns = -ns;
+      const Brdf& brdf = *side;
 
       // Emission: seen by the camera in full; found by a BRDF sample, weighed against emitter NEE.
       if (brdf.emission != Vec3(0.0f)) {
@@ -247,12 +288,21 @@ PathResult render_path(const Scene& scene, const RenderSettings& settings, const
   const int tiles_y = (height + kTileSize - 1) / kTileSize;
   const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
   std::vector<DVec3> sum(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), DVec3(0.0));
+  // Transparent: the camera rays that hit, per pixel; `sum` then holds only theirs (colour not premultiplied).
+  std::vector<std::uint32_t> hits(settings.transparent ? sum.size() : 0, 0);
   std::vector<std::uint64_t> tile_rays(tile_count, 0);
 
   auto average = [&](int samples) {
     Image image(width, height, Vec3(0.0f));
     if (samples == 0) return image;
     for (std::size_t i = 0; i < sum.size(); ++i) image.pixels[i] = Vec3(sum[i] / static_cast<double>(samples));
+    if (settings.transparent) {
+      image.alpha.resize(sum.size());
+      for (std::size_t i = 0; i < sum.size(); ++i) {
+        image.alpha[i] = static_cast<float>(hits[i]) / static_cast<float>(samples);
+        image.pixels[i] = hits[i] > 0 ? Vec3(sum[i] / static_cast<double>(hits[i])) : settings.background;
+      }
+    }
     return image;
   };
 
@@ -274,8 +324,10 @@ PathResult render_path(const Scene& scene, const RenderSettings& settings, const
             Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
             const float jx = rng.next_float(), jy = rng.next_float();
             const Ray ray = camera_ray(scene.camera, width, height, static_cast<float>(x) + jx, static_cast<float>(y) + jy);
+            const bool covered = !settings.transparent || tracer.world.bvh.occluded(ray);
+            if (settings.transparent && covered) ++hits[pixel];
             const Vec3 l = tracer.radiance(ray, rng, rays);
-            if (is_finite(l)) sum[pixel] += DVec3(l);  // a NaN or infinity would spoil the pixel for good
+            if (is_finite(l) && covered) sum[pixel] += DVec3(l);  // a NaN or infinity would spoil the pixel for good
           }
         }
       tile_rays[tile] += rays;

@@ -11,13 +11,19 @@
 //    the provoking (last) vertex, lit there with its normal;
 //  * Gouraud: the vertex colours interpolated with the hit's barycentrics — the barycentrics of the
 //    3D point, which is what perspective-correct interpolation on screen gives;
-//  * Phong: the interpolated, renormalised normal at the interpolated world position.
+//  * Phong: the interpolated, renormalised normal at the interpolated world position;
+//  * textures (objects with maps or vertex colours, shading/surface.hpp): the hit's uv, vertex colour and
+//    tangent from its barycentrics, the mip level from ray differentials — the derivatives the rasterizer
+//    takes analytically at the pixel centre — and the textured raster shaders' split of Gouraud / flat
+//    colours into a modulated and an added part.
 #include "shadelab/ray/ray_caster.hpp"
 
 #include <algorithm>
 #include <vector>
 
 #include "shadelab/core/parallel.hpp"
+#include "shadelab/core/transform.hpp"
+#include "shadelab/shading/surface.hpp"
 
 namespace shadelab {
 
@@ -48,6 +54,51 @@ void mask_lights(std::span<const ShadingLight> lights, std::span<const std::uint
   }
 }
 
+CameraDifferentials camera_differentials(const Camera& camera, int width, int height) {
+  CameraDifferentials c;
+  c.orthographic = camera.orthographic();
+  c.eye = camera.eye;
+  const Mat3 rotation = Mat3(glm::inverse(camera.view()));  // eye -> world
+  c.forward = -glm::normalize(rotation[2]);
+  const float w = static_cast<float>(width), h = static_cast<float>(height), aspect = w / h;
+  if (c.orthographic) {
+    c.dx = rotation * Vec3(camera.height * aspect / w, 0.0f, 0.0f);
+    c.dy = rotation * Vec3(0.0f, -camera.height / h, 0.0f);
+  } else {
+    const float tan_half = std::tan(radians(camera.fov_y) * 0.5f);
+    c.dx = rotation * Vec3(2.0f * tan_half * aspect / w, 0.0f, 0.0f);
+    c.dy = rotation * Vec3(0.0f, -2.0f * tan_half / h, 0.0f);
+  }
+  return c;
+}
+
+TextureFootprint hit_footprint(const CameraDifferentials& camera, const WorldGeometry& world, std::size_t t, Vec3 p) {
+  const Vec3 p0 = world.positions[world.vertex(t, 0)];
+  const Vec3 e1 = world.positions[world.vertex(t, 1)] - p0, e2 = world.positions[world.vertex(t, 2)] - p0;
+  const Vec3 n = glm::cross(e1, e2);
+  const float n2 = glm::dot(n, n);
+  if (!(n2 > 0.0f)) return {};
+  Vec3 dp_dx, dp_dy;
+  if (camera.orthographic) {
+    const float f_n = glm::dot(camera.forward, n);
+    if (!(f_n != 0.0f)) return {};
+    dp_dx = camera.dx - (glm::dot(camera.dx, n) / f_n) * camera.forward;
+    dp_dy = camera.dy - (glm::dot(camera.dy, n) / f_n) * camera.forward;
+  } else {
+    const Vec3 to_p = p - camera.eye;
+    const float depth = glm::dot(to_p, camera.forward);
+    const float d_n = glm::dot(to_p, n);  // τ·(d·n)
+    if (!(depth > 0.0f) || !(d_n != 0.0f)) return {};
+    // τ·∂d − (τ·∂d·n)/(τ·d·n)·(τ·d), with τ·d = P − eye.
+    dp_dx = depth * camera.dx - (depth * glm::dot(camera.dx, n) / d_n) * to_p;
+    dp_dy = depth * camera.dy - (depth * glm::dot(camera.dy, n) / d_n) * to_p;
+  }
+  const Vec3 g1 = glm::cross(e2, n) / n2, g2 = glm::cross(n, e1) / n2;
+  const Vec2 uv0 = world.uv(t, 0), du1 = world.uv(t, 1) - uv0, du2 = world.uv(t, 2) - uv0;
+  return TextureFootprint{glm::dot(dp_dx, g1) * du1 + glm::dot(dp_dx, g2) * du2,
+                          glm::dot(dp_dy, g1) * du1 + glm::dot(dp_dy, g2) * du2};
+}
+
 namespace {
 
 constexpr int kTileSize = 16;
@@ -56,6 +107,7 @@ constexpr int kTileSize = 16;
 struct RayCaster {
   const Scene& scene;
   const RenderSettings& settings;
+  const TextureSet& textures;
   WorldGeometry world;
   std::vector<ShadingLight> lights;
   ShadingContext context;
@@ -64,12 +116,24 @@ struct RayCaster {
   std::vector<Vec3> vertex_front, vertex_back;
   // Flat (not gl): the colour lit at each centroid, front (and back with two_sided).
   std::vector<Vec3> face_front, face_back;
+  // Textured objects (maps or vertex colours; surface.hpp): which objects, and for Gouraud / flat the lit
+  // colours split into what the diffuse texel modulates and what it does not, per vertex or face.
+  std::vector<std::uint8_t> textured_object;
+  bool any_textured = false;
+  std::vector<SplitColour> vertex_split_front, vertex_split_back, face_split_front, face_split_back;
+  CameraDifferentials differentials;
 
-  RayCaster(const Scene& s, const RenderSettings& rs)
-      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(s.lights)) {
+  RayCaster(const Scene& s, const RenderSettings& rs, const TextureSet& ts)
+      : scene(s), settings(rs), textures(ts), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(s.lights)) {
     context = make_shading_context(scene, settings, lights);
     const Vec3 f = scene.camera.target - scene.camera.eye;
     if (glm::length(f) > 0.0f) forward = glm::normalize(f);
+    differentials = camera_differentials(scene.camera, settings.width, settings.height);
+    for (const Object& o : scene.objects) {
+      const bool t = o.mesh < scene.meshes.size() && needs_texturing(textures.of(o.material), scene.meshes[o.mesh]);
+      textured_object.push_back(t ? 1 : 0);
+      any_textured |= t;
+    }
     if (settings.shading == ShadingModel::gouraud ||
         (settings.shading == ShadingModel::flat && settings.lighting == LightingModel::gl))
       light_vertices();
@@ -78,6 +142,24 @@ struct RayCaster {
   }
 
   const Material& material_of(std::size_t t) const { return scene.materials[world.triangle_material[t]]; }
+  bool textured(std::size_t t) const { return textured_object[world.triangle_object[t]] != 0; }
+
+  // The split colour of vertex v of textured triangle t, lit with its vertex colour (surface.hpp).
+  SplitColour vertex_split(const ShadingContext& c, std::size_t t, std::uint32_t v, bool back) const {
+    const Material& m = material_of(t);
+    const Vec3 colour = world.colors.empty() ? Vec3(1.0f) : world.colors[v];
+    if (back) return shade_split(c, world.positions[v], -world.normals[v], with_vertex_colour(m.back, colour));
+    return shade_split(c, world.positions[v], world.normals[v], with_vertex_colour(m.front, colour));
+  }
+  // ... and of textured triangle t, at its centroid with its face normal and mean vertex colour.
+  SplitColour face_split(const ShadingContext& c, std::size_t t, bool back) const {
+    const Vec3 centroid = (world.positions[world.vertex(t, 0)] + world.positions[world.vertex(t, 1)] +
+                           world.positions[world.vertex(t, 2)]) / 3.0f;
+    const Vec3 colour = (world.color(t, 0) + world.color(t, 1) + world.color(t, 2)) / 3.0f;
+    const Material& m = material_of(t);
+    if (back) return shade_split(c, centroid, -world.flat_normals[t], with_vertex_colour(m.back, colour));
+    return shade_split(c, centroid, world.flat_normals[t], with_vertex_colour(m.front, colour));
+  }
 
   // The lit colour of vertex v of triangle t (on side front/back) for `c`'s lights.
   Vec3 vertex_colour(const ShadingContext& c, std::size_t t, std::uint32_t v, bool back) const {
@@ -102,12 +184,22 @@ struct RayCaster {
       for (int k = 0; k < 3; ++k) vertex_triangle[world.vertex(t, k)] = static_cast<std::uint32_t>(t);
     vertex_front.resize(n);
     if (settings.two_sided) vertex_back.resize(n);
+    if (any_textured) {
+      vertex_split_front.resize(n);
+      if (settings.two_sided) vertex_split_back.resize(n);
+    }
     constexpr std::size_t chunk = 4096;
     parallel_for((n + chunk - 1) / chunk, settings.threads, [&](std::size_t c) {
       for (std::size_t v = c * chunk; v < std::min(n, (c + 1) * chunk); ++v) {
         const auto vi = static_cast<std::uint32_t>(v);
-        vertex_front[v] = vertex_colour(context, vertex_triangle[v], vi, false);
-        if (settings.two_sided) vertex_back[v] = vertex_colour(context, vertex_triangle[v], vi, true);
+        const std::size_t t = vertex_triangle[v];
+        if (any_textured && t < world.triangle_count() && textured(t)) {
+          vertex_split_front[v] = vertex_split(context, t, vi, false);
+          if (settings.two_sided) vertex_split_back[v] = vertex_split(context, t, vi, true);
+          continue;
+        }
+        vertex_front[v] = vertex_colour(context, t, vi, false);
+        if (settings.two_sided) vertex_back[v] = vertex_colour(context, t, vi, true);
       }
     });
   }
@@ -116,9 +208,18 @@ struct RayCaster {
     const std::size_t n = world.triangle_count();
     face_front.resize(n);
     if (settings.two_sided) face_back.resize(n);
+    if (any_textured) {
+      face_split_front.resize(n);
+      if (settings.two_sided) face_split_back.resize(n);
+    }
     constexpr std::size_t chunk = 4096;
     parallel_for((n + chunk - 1) / chunk, settings.threads, [&](std::size_t c) {
       for (std::size_t t = c * chunk; t < std::min(n, (c + 1) * chunk); ++t) {
+        if (any_textured && textured(t)) {
+          face_split_front[t] = face_split(context, t, false);
+          if (settings.two_sided) face_split_back[t] = face_split(context, t, true);
+          continue;
+        }
         face_front[t] = face_colour(context, t, false);
         if (settings.two_sided) face_back[t] = face_colour(context, t, true);
       }
@@ -129,9 +230,11 @@ struct RayCaster {
   struct Scratch {
     std::vector<std::uint8_t> visible;
     std::vector<ShadingLight> masked;
+    bool hit = false;  // whether the last trace() saw the scene (coverage for a transparent picture)
   };
 
   Vec3 trace(const Ray& primary, Scratch& scratch) const {
+    scratch.hit = false;
     // The rasterizer keeps what lies between the near and far planes (eye-space depth t·(d·forward)).
     const float along = glm::dot(primary.direction, forward);
     if (!(along > 0.0f)) return settings.background;
@@ -140,6 +243,7 @@ struct RayCaster {
     ray.t_max = scene.camera.far / along;
     const TriangleHit hit = world.bvh.intersect(ray, {settings.cull == CullMode::back});
     if (!hit.found()) return settings.background;
+    scratch.hit = true;
 
     const std::size_t t = hit.triangle;
     const Vec3 b = hit.barycentric;
@@ -148,6 +252,7 @@ struct RayCaster {
     // With two_sided false a back face is lit as the front (OpenGL): only two_sided picks the back side.
     const bool back_side = !front && settings.two_sided;
     const Vec3 p = world.position_at(t, b);
+    if (any_textured && textured(t)) return trace_textured(hit, front, back_side, p, scratch);
     const Vec3 phong_normal = settings.shading == ShadingModel::phong ? world.normal_at(t, b) : Vec3(0.0f);
 
     // Shadows: which lights reach p. A light behind the Phong normal adds no diffuse or specular
@@ -199,19 +304,106 @@ struct RayCaster {
     }
     return settings.background;
   }
+
+  // The context a shadowed hit is lit with: `context` itself where every light reaches p, else one whose
+  // occluded lights are masked (in `shadowed`, with scratch's storage). A light behind `lit_normal` (the
+  // shading normal on the lit side, when given) adds nothing anyway, so its shadow ray is skipped.
+  const ShadingContext& shadow_context(std::size_t t, Vec3 p, bool front, const Vec3* lit_normal, Scratch& scratch,
+                                       ShadingContext& shadowed) const {
+    if (!settings.shadows || lights.empty()) return context;
+    bool any_occluded = false;
+    const float magnitude = hit_magnitude(world, t, p);
+    const Vec3 ng = world.geometric_normals[t];
+    const Vec3 viewer_side_normal = front ? ng : -ng;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      scratch.visible[i] = 1;
+      const LightIncidence in = light_incidence(lights[i], p);
+      if (in.scale == 0.0f) continue;
+      if (lit_normal && glm::dot(*lit_normal, in.to_light) <= 0.0f) continue;
+      if (!light_visible(world, p, viewer_side_normal, magnitude, lights[i])) {
+        scratch.visible[i] = 0;
+        any_occluded = true;
+      }
+    }
+    if (!any_occluded) return context;
+    mask_lights(lights, scratch.visible, scratch.masked);
+    shadowed = context;
+    shadowed.lights = scratch.masked;
+    return shadowed;
+  }
+
+  // A hit on an object with maps or vertex colours, shaded as the textured raster shaders do.
+  Vec3 trace_textured(const TriangleHit& hit, bool front, bool back_side, Vec3 p, Scratch& scratch) const {
+    const std::size_t t = hit.triangle;
+    const Vec3 b = hit.barycentric;
+    const MaterialTextures& maps = textures.of(world.triangle_material[t]);
+    const Vec2 uv = world.uv_at(t, b);
+    const TextureFootprint footprint = hit_footprint(differentials, world, t, p);
+    ShadingContext shadowed;
+    switch (settings.shading) {
+      case ShadingModel::phong: {
+        SurfaceAttributes a;
+        a.uv = uv;
+        a.footprint = footprint;
+        const UvFrame frame = uv_frame(world.positions[world.vertex(t, 0)], world.positions[world.vertex(t, 1)],
+                                       world.positions[world.vertex(t, 2)], world.uv(t, 0), world.uv(t, 1), world.uv(t, 2));
+        a.dp_du = frame.dp_du;
+        a.dp_dv = frame.dp_dv;
+        a.tangent = world.tangent_at(t, b);
+        a.colour = world.color_at(t, b);
+        const SurfacePoint point{p, world.normal_at(t, b), front};
+        const TexturedSide side = resolve_surface(context, point, material_of(t), maps, a);
+        const ShadingContext& c = shadow_context(t, p, front, &side.normal, scratch, shadowed);
+        return shade_side(c, p, side.normal, side.colours);
+      }
+      case ShadingModel::gouraud: {
+        const ShadingContext& c = shadow_context(t, p, front, nullptr, scratch, shadowed);
+        const bool recompute = &c != &context;
+        const Vec3 texel = diffuse_texel(back_side ? maps.back : maps.front, uv, footprint);
+        SplitColour sum;
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t v = world.vertex(t, k);
+          const SplitColour vc = recompute ? vertex_split(c, t, v, back_side)
+                                           : (back_side ? vertex_split_back[v] : vertex_split_front[v]);
+          sum.modulated += b[k] * vc.modulated;
+          sum.added += b[k] * vc.added;
+        }
+        return modulate(context, sum, texel);
+      }
+      case ShadingModel::flat: {
+        const ShadingContext& c = shadow_context(t, p, front, nullptr, scratch, shadowed);
+        const bool recompute = &c != &context;
+        const Vec3 texel = diffuse_texel(back_side ? maps.back : maps.front, uv, footprint);
+        if (settings.lighting == LightingModel::gl) {
+          const std::uint32_t v = world.vertex(t, 2);  // the provoking vertex is the last one
+          return modulate(context, recompute ? vertex_split(c, t, v, back_side)
+                                             : (back_side ? vertex_split_back[v] : vertex_split_front[v]), texel);
+        }
+        return modulate(context, recompute ? face_split(c, t, back_side)
+                                           : (back_side ? face_split_back[t] : face_split_front[t]), texel);
+      }
+    }
+    return settings.background;
+  }
 };
 
 }  // namespace
 
 Image render_ray(const Scene& scene, const RenderSettings& settings) {
-  const RayCaster caster(scene, settings);
+  // Every texture is read before the first ray: a bad file fails the render up front.
+  return render_ray(scene, settings, load_textures(scene));
+}
+
+Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures) {
+  const RayCaster caster(scene, settings, textures);
   Image image(settings.width, settings.height, settings.background);
+  if (settings.transparent) image.alpha.assign(image.pixels.size(), 0.0f);
   const int tiles_x = (settings.width + kTileSize - 1) / kTileSize;
   const int tiles_y = (settings.height + kTileSize - 1) / kTileSize;
   parallel_for(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y), settings.threads,
                [&](std::size_t tile) {
                  RayCaster::Scratch scratch{std::vector<std::uint8_t>(caster.lights.size(), 1),
-                                            std::vector<ShadingLight>(caster.lights.size())};
+                                            std::vector<ShadingLight>(caster.lights.size()), false};
                  const int x0 = static_cast<int>(tile % static_cast<std::size_t>(tiles_x)) * kTileSize;
                  const int y0 = static_cast<int>(tile / static_cast<std::size_t>(tiles_x)) * kTileSize;
                  for (int y = y0; y < std::min(y0 + kTileSize, settings.height); ++y)
@@ -219,6 +411,7 @@ Image render_ray(const Scene& scene, const RenderSettings& settings) {
                      const Ray ray = camera_ray(scene.camera, settings.width, settings.height,
                                                 static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
                      image.at(x, y) = caster.trace(ray, scratch);
+                     if (settings.transparent) image.alpha[image.index(x, y)] = scratch.hit ? 1.0f : 0.0f;
                    }
                });
   return image;

@@ -36,15 +36,47 @@ WorldGeometry build_world_geometry(const Scene& scene, int threads) {
   std::vector<WorldTriangle> triangles;  // for the BVH's build, which keeps its own reordered copy
   triangles.reserve(triangle_total);
 
+  // Texturing attributes only where some object has them: an untextured scene carries none.
+  const auto normal_mapped = [&](const Object& o) {
+    if (o.material >= scene.materials.size() || o.mesh >= scene.meshes.size()) return false;
+    const Material& m = scene.materials[o.material];
+    const Mesh& mesh = scene.meshes[o.mesh];
+    return (!m.front.normal_map.empty() || !m.back.normal_map.empty()) && mesh.uvs.size() == mesh.positions.size() &&
+           !mesh.uvs.empty();
+  };
+  bool any_uvs = false, any_colors = false, any_tangents = false;
+  for (const Object& o : scene.objects) {
+    const Mesh& mesh = scene.meshes[o.mesh];
+    any_uvs |= !mesh.uvs.empty() && mesh.uvs.size() == mesh.positions.size();
+    any_colors |= !mesh.colors.empty() && mesh.colors.size() == mesh.positions.size();
+    any_tangents |= normal_mapped(o);
+  }
+  if (any_uvs) w.uvs.reserve(vertex_total);
+  if (any_colors) w.colors.reserve(vertex_total);
+  if (any_tangents) w.tangents.reserve(vertex_total);
+
   float scale = 1e-3f;
   for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
     const Object& object = scene.objects[oi];
     const Mesh* mesh = &scene.meshes[object.mesh];
-    Mesh with_normals;
-    if (mesh->normals.size() != mesh->positions.size()) {  // a mesh without normals gets smooth ones
-      with_normals = *mesh;
-      compute_smooth_normals(with_normals);
-      mesh = &with_normals;
+    const bool wants_tangents = any_tangents && normal_mapped(object) && mesh->tangents.size() != mesh->positions.size();
+    Mesh completed;
+    if (mesh->normals.size() != mesh->positions.size() || wants_tangents) {  // smooth normals where missing
+      completed = *mesh;
+      if (completed.normals.size() != completed.positions.size()) compute_smooth_normals(completed);
+      if (wants_tangents) compute_tangents(completed);
+      mesh = &completed;
+    }
+    const float handedness = glm::determinant(Mat3(object.transform)) < 0.0f ? -1.0f : 1.0f;
+    const bool has_uvs = mesh->uvs.size() == mesh->positions.size(), has_colors = mesh->colors.size() == mesh->positions.size();
+    const bool has_tangents = mesh->tangents.size() == mesh->positions.size();
+    for (std::size_t v = 0; v < mesh->vertex_count(); ++v) {
+      if (any_uvs) w.uvs.push_back(has_uvs ? mesh->uvs[v] : Vec2(0.0f));
+      if (any_colors) w.colors.push_back(has_colors ? mesh->colors[v] : Vec3(1.0f));
+      if (any_tangents) {
+        const Vec4 t = has_tangents ? mesh->tangents[v] : Vec4(0.0f);
+        w.tangents.push_back(Vec4(Mat3(object.transform) * Vec3(t), t.w * handedness));
+      }
     }
     const Mat3 to_world_normal = normal_matrix(object.transform);
     const bool mirrored = glm::determinant(Mat3(object.transform)) < 0.0f;

@@ -1,24 +1,24 @@
-// src/scene/framing.cpp — a camera and lights for a scene nobody set up: frame_camera and
-// scene_from_model (a model file dropped on the renderer, lit by its own lights at a visible exposure,
-// or by a three-point rig when it brings none).
+// src/scene/framing.cpp — a camera and lights for a scene nobody set up: frame_camera (the model
+// filling the picture from a chosen direction), the named views, and scene_from_model (a model file
+// dropped on the renderer, lit by its own lights at a visible exposure, or by a three-point rig when
+// it brings none).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "shadelab/core/error.hpp"
 #include "shadelab/core/transform.hpp"
 #include "shadelab/scene/load.hpp"
 
 namespace shadelab {
 namespace {
 
-// The three-quarter view: from the front-right, a little above.
-constexpr double kAzimuthDegrees = 35.0;
-constexpr double kElevationDegrees = 25.0;
-// How much of the picture the bounding sphere's silhouette may fill (a small margin around it).
-constexpr double kMargin = 1.08;
+constexpr double kDegrees = kPiD / 180.0;
 
 struct Sphere {
   DVec3 center{0.0};
@@ -45,28 +45,144 @@ PointLight rig_light(DVec3 position, DVec3 subject, double radiance, Vec3 color)
   return PointLight{Vec3(position), static_cast<float>(radiance * 4.0 * kPiD * kPiD * d2 / kAlbedo), color};
 }
 
+// A world-space vertex in the view frame: u along the picture's right, v along its up, w toward the eye.
+struct FramePoint {
+  double u = 0.0, v = 0.0, w = 0.0;
+};
+
+// Calls visit(FramePoint) for every finite vertex of every object.
+template <class Visit>
+void for_each_vertex(const Scene& scene, const ViewFrame& f, Visit&& visit) {
+  for (const Object& o : scene.objects) {
+    if (o.mesh >= scene.meshes.size()) continue;
+    const glm::dmat4 model(o.transform);
+    for (const Vec3& p : scene.meshes[o.mesh].positions) {
+      const DVec3 q(model * glm::dvec4(DVec3(p), 1.0));
+      if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
+      visit(FramePoint{glm::dot(q, f.right), glm::dot(q, f.up), glm::dot(q, f.to_eye)});
+    }
+  }
+}
+
+// The perspective fit along one picture axis. A vertex (x, w) lies inside the margin from an eye at
+// (e, e_w) when |x − e| ≤ k·(e_w − w), k = fill·tan(half-angle): e ≥ x + k·w − k·e_w and
+// e ≤ x − k·w + k·e_w for every vertex. With A = max(x + k·w) and B = min(x − k·w) an e exists once
+// e_w ≥ (A − B)/2k, and then e may lie anywhere in [A − k·e_w, B + k·e_w].
+struct AxisFit {
+  double k = 1.0;
+  double a = -std::numeric_limits<double>::infinity(), b = std::numeric_limits<double>::infinity();
+  void add(double x, double w) {
+    a = std::max(a, x + k * w);
+    b = std::min(b, x - k * w);
+  }
+  double closest_eye() const { return (a - b) / (2.0 * k); }
+};
+
+// The eye offset e in [lo, hi] that centres the projected extent along one axis: the NDC of the
+// outermost vertices, max (x − e)/d and min (x − e)/d, balance. Their sum falls as e grows, so bisect.
+// The centred offset minimises the larger |NDC|, so it lies in the feasible [lo, hi] when that is
+// not empty; clamping to it keeps every vertex in frame even when `points` is a subsample.
+double centred_offset(const std::vector<FramePoint>& points, double FramePoint::*axis, double eye_w, double lo,
+                      double hi) {
+  if (!(hi > lo)) return 0.5 * (lo + hi);
+  auto balance = [&](double e) {
+    double most = -std::numeric_limits<double>::infinity(), least = std::numeric_limits<double>::infinity();
+    for (const FramePoint& p : points) {
+      const double ndc = (p.*axis - e) / (eye_w - p.w);
+      most = std::max(most, ndc);
+      least = std::min(least, ndc);
+    }
+    return most + least;
+  };
+  for (int i = 0; i < 60 && hi - lo > 1e-12 * (std::abs(lo) + std::abs(hi)); ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (balance(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The centring bisection visits every stored point ~60 times; beyond this many, a regular subsample.
+constexpr std::size_t kMaxCentringPoints = 1u << 20;
+
 }  // namespace
 
-void frame_camera(Scene& scene) {
-  const Sphere sphere = world_bounding_sphere(scene);
-  if (scene.objects.empty() || !std::isfinite(sphere.radius)) return;  // nothing to frame
-  const double radius = sphere.radius > 0.0 ? sphere.radius : 1.0;      // a single point: any scale
+std::optional<ViewDirection> named_view(std::string_view name) {
+  if (name == "front") return ViewDirection{0.0, 0.0};
+  if (name == "back") return ViewDirection{180.0, 0.0};
+  if (name == "right") return ViewDirection{90.0, 0.0};
+  if (name == "left") return ViewDirection{-90.0, 0.0};
+  if (name == "top") return ViewDirection{0.0, 90.0};
+  if (name == "bottom") return ViewDirection{0.0, -90.0};
+  if (name == "iso") return ViewDirection{45.0, std::atan(1.0 / std::sqrt(2.0)) / kDegrees};
+  return std::nullopt;
+}
 
-  // The sphere fits where its angular radius is below the smaller of the two half-angles of view.
+std::string_view named_view_list() { return "front, back, left, right, top, bottom, iso"; }
+
+ViewFrame view_frame(const ViewDirection& direction) {
+  const double az = direction.azimuth * kDegrees, el = std::clamp(direction.elevation, -90.0, 90.0) * kDegrees;
+  ViewFrame f;
+  f.to_eye = DVec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  // The right axis depends on the azimuth alone, so straight up and down are no special case.
+  f.right = DVec3(std::cos(az), 0.0, -std::sin(az));
+  f.up = glm::normalize(glm::cross(f.to_eye, f.right));
+  return f;
+}
+
+void frame_camera(Scene& scene, const ViewDirection& direction, std::optional<double> aspect_override) {
+  const ViewFrame f = view_frame(direction);
   Camera& camera = scene.camera;
-  const double aspect = static_cast<double>(scene.settings.width) / scene.settings.height;
-  const double half_v = 0.5 * static_cast<double>(radians(camera.fov_y));
-  const double half_h = std::atan(std::tan(half_v) * aspect);
-  const double distance = kMargin * radius / std::sin(std::min(half_v, half_h));
+  const double aspect =
+      aspect_override.value_or(static_cast<double>(scene.settings.width) / std::max(scene.settings.height, 1));
 
-  const double az = kAzimuthDegrees * kPiD / 180.0, el = kElevationDegrees * kPiD / 180.0;
-  const DVec3 toward_eye(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
-  camera.eye = Vec3(sphere.center + distance * toward_eye);
-  camera.target = Vec3(sphere.center);
-  camera.up = Vec3(0.0f, 1.0f, 0.0f);
-  // Depth precision wants near as far out as the nearest geometry allows.
-  camera.near = static_cast<float>(std::max(0.5 * (distance - radius), 1e-3 * distance));
-  camera.far = static_cast<float>(distance + 2.0 * radius);
+  // One pass over the vertices: their extent in the view frame and, for perspective, the fit's bounds.
+  const double tan_v = std::tan(0.5 * static_cast<double>(radians(camera.fov_y)));
+  AxisFit fit_u{kFramingFill * tan_v * aspect}, fit_v{kFramingFill * tan_v};
+  FramePoint lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                std::numeric_limits<double>::infinity()};
+  FramePoint hi{-lo.u, -lo.v, -lo.w};
+  std::size_t count = 0;
+  for_each_vertex(scene, f, [&](const FramePoint& p) {
+    fit_u.add(p.u, p.w);
+    fit_v.add(p.v, p.w);
+    lo = FramePoint{std::min(lo.u, p.u), std::min(lo.v, p.v), std::min(lo.w, p.w)};
+    hi = FramePoint{std::max(hi.u, p.u), std::max(hi.v, p.v), std::max(hi.w, p.w)};
+    ++count;
+  });
+  if (count == 0) return;  // nothing to frame
+  const double depth = hi.w - lo.w;
+  double size = std::max({hi.u - lo.u, hi.v - lo.v, depth});
+  if (!(size > 0.0)) size = 1.0;  // a single point: any scale
+
+  double eye_u = 0.5 * (lo.u + hi.u), eye_v = 0.5 * (lo.v + hi.v), eye_w = 0.0;
+  if (camera.orthographic()) {
+    // Parallel projection: the extent's centre and the height that fits the tighter axis.
+    camera.height = static_cast<float>(std::max({hi.v - lo.v, (hi.u - lo.u) / aspect, 1e-6 * size}) / kFramingFill);
+    eye_w = hi.w + 0.5 * std::max(depth, static_cast<double>(camera.height));
+  } else {
+    // The closest eye from which both axes fit; a point or an edge-on line keeps a little distance.
+    eye_w = std::max({fit_u.closest_eye(), fit_v.closest_eye(), hi.w + 1e-3 * size});
+    // Centre each axis (the tight one is centred already: its interval is one point).
+    std::vector<FramePoint> points;
+    const std::size_t stride = (count + kMaxCentringPoints - 1) / kMaxCentringPoints;
+    points.reserve(count / stride + 1);
+    std::size_t i = 0;
+    for_each_vertex(scene, f, [&](const FramePoint& p) {
+      if (i++ % stride == 0) points.push_back(p);
+    });
+    eye_u = centred_offset(points, &FramePoint::u, eye_w, fit_u.a - fit_u.k * eye_w, fit_u.b + fit_u.k * eye_w);
+    eye_v = centred_offset(points, &FramePoint::v, eye_w, fit_v.a - fit_v.k * eye_w, fit_v.b + fit_v.k * eye_w);
+  }
+  const DVec3 lateral = eye_u * f.right + eye_v * f.up;
+  camera.eye = Vec3(lateral + eye_w * f.to_eye);
+  camera.target = Vec3(lateral + 0.5 * (lo.w + hi.w) * f.to_eye);
+  camera.up = Vec3(f.up);
+  // Depth precision wants near and far hugging the model; a little slack keeps the extreme
+  // vertices clear of the planes after float rounding.
+  const double nearest = eye_w - hi.w, farthest = eye_w - lo.w;
+  const double slack = 0.02 * (farthest - nearest) + 0.01 * nearest + 1e-6 * size;
+  camera.near = static_cast<float>(std::max(nearest - slack, 0.5 * nearest));
+  camera.far = static_cast<float>(farthest + slack);
 }
 
 namespace {
@@ -155,22 +271,31 @@ void light_model_scene(Scene& scene, std::vector<Light> file_lights) {
   for (Light& light : file_lights) scene.lights.push_back(std::move(light));
 }
 
-Scene scene_from_model(const std::string& path) {
+Scene scene_from_model(const std::string& path, const ModelFraming& framing) {
   ModelData model = load_model(path);
+  if (framing.camera_from_file && model.cameras.empty())
+    throw InputError(path, "", "the file has no camera (--camera-from-file needs a glTF camera)");
   Scene scene;
   scene.name = path;
   scene.materials = std::move(model.materials);
   scene.warnings = std::move(model.warnings);
-  // The model is always framed: a file's own cameras often look at a part of it, or at nothing
-  // (they are in ModelData::cameras, and `shadelab info` lists them).
   scene.settings.two_sided = model.two_sided;
   const Mat4 placement = model.z_up ? rotate(-90.0f, Vec3(1.0f, 0.0f, 0.0f)) : Mat4(1.0f);  // +Z up -> +Y up
   for (std::size_t i = 0; i < model.meshes.size(); ++i) {
     scene.objects.push_back(Object{static_cast<std::uint32_t>(scene.meshes.size()), model.mesh_materials[i], placement});
     scene.meshes.push_back(std::move(model.meshes[i]));
   }
-  frame_camera(scene);
-  light_model_scene(scene, std::move(model.lights));
+  // By default the model is framed: a file's own cameras often look at a part of it, or at nothing.
+  if (framing.camera_from_file) {
+    Camera& c = scene.camera = model.cameras.front().camera;
+    c.eye = transform_point(placement, c.eye);
+    c.target = transform_point(placement, c.target);
+    c.up = Vec3(placement * Vec4(c.up, 0.0f));
+  } else {
+    scene.camera.projection_type = framing.projection;
+    frame_camera(scene, framing.direction, framing.aspect);
+  }
+  light_model_scene(scene, std::move(model.lights));  // the default rig is placed around the camera
   return scene;
 }
 

@@ -51,7 +51,8 @@ Camera parse_camera(const JsonNode& node) {
 
 RenderSettings parse_settings(const JsonNode& node) {
   node.expect_object({"width", "height", "lighting", "shading", "backend", "ambient", "background", "local_viewer",
-                      "two_sided", "cull", "exposure", "output", "shadows", "spp", "seed", "max_depth"},
+                      "two_sided", "cull", "exposure", "output", "shadows", "spp", "seed", "max_depth", "samples",
+                      "transparent"},
                      "the settings");
   RenderSettings s;
   if (auto v = node.find("width")) s.width = static_cast<int>(v->integer_in(1, kMaxImageSide));
@@ -72,6 +73,12 @@ RenderSettings parse_settings(const JsonNode& node) {
   if (auto v = node.find("spp")) s.samples_per_pixel = static_cast<int>(v->integer_in(1, 1 << 20));
   if (auto v = node.find("seed")) s.seed = static_cast<std::uint64_t>(v->integer_in(0, std::int64_t{1} << 53));
   if (auto v = node.find("max_depth")) s.max_depth = static_cast<int>(v->integer_in(1, 1024));
+  if (auto v = node.find("samples")) {
+    s.samples = static_cast<int>(v->integer_in(1, kMaxSamples));
+    if (supersampling_grid(s.samples) == 0)
+      v->fail(fmt::format("expected a perfect square (1, 4, 9, 16, ...), got {}", s.samples));
+  }
+  if (auto v = node.find("transparent")) s.transparent = v->boolean();
   return s;
 }
 
@@ -85,7 +92,7 @@ std::string parse_map_path(const JsonNode& node, const SceneParse& parse) {
 // The fields of one side of a material; `side` is "a material" or "a material's back".
 void parse_surface(const JsonNode& node, SurfaceMaterial& m, const SceneParse& parse, bool allow_back) {
   std::vector<std::string_view> keys{"ambient",  "diffuse",     "specular",   "shininess", "emission",
-                                     "diffuse_map", "bump_map", "bump_scale", "normal_map"};
+                                     "diffuse_map", "bump_map", "bump_scale", "normal_map", "wrap"};
   if (allow_back) keys.push_back("back");
   node.expect_object(keys, allow_back ? "a material" : "a material's back");
   if (auto v = node.find("ambient")) m.ambient = v->color();
@@ -97,6 +104,11 @@ void parse_surface(const JsonNode& node, SurfaceMaterial& m, const SceneParse& p
   if (auto v = node.find("bump_map")) m.bump_map = parse_map_path(*v, parse);
   if (auto v = node.find("bump_scale")) m.bump_scale = v->number();
   if (auto v = node.find("normal_map")) m.normal_map = parse_map_path(*v, parse);
+  // A key this project adds: how uvs outside [0,1] address the maps (OpenGL's wrap modes).
+  if (auto v = node.find("wrap")) {
+    const std::string wrap = v->one_of({"repeat", "clamp", "mirror"});
+    m.wrap = wrap == "clamp" ? TextureWrap::clamp : wrap == "mirror" ? TextureWrap::mirror : TextureWrap::repeat;
+  }
 }
 
 void parse_materials(const JsonNode& node, SceneParse& parse) {

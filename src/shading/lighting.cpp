@@ -97,7 +97,12 @@ LightIncidence light_incidence(const ShadingLight& light, Vec3 p) {
   return in;
 }
 
-Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceMaterial& m,
+Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceMaterial& material,
+                std::span<const float> visibility) {
+  return shade_side(context, position, n, colours_of(material), visibility);
+}
+
+Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceColours& m,
                 std::span<const float> visibility) {
   const bool gl = context.model == LightingModel::gl;
   const bool true_view = (!gl || context.local_viewer) && !context.orthographic;

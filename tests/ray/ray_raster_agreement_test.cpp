@@ -188,3 +188,95 @@ TEST(RayRasterAgreementFaces, MirroredTwoSidedAndCulled) {
 }
 
 }  // namespace
+
+namespace {
+
+// Brick-like maps, written as 8-bit PNGs at test time: a colour map (sRGB), a height map (grey, bevelled
+// bricks) and the tangent-space normal map of that height (green up).
+struct BrickMaps {
+  std::string colour, height, normal;
+};
+BrickMaps write_brick_maps(const std::filesystem::path& dir) {
+  constexpr int kSize = 64;
+  // Height: 1 on a brick, falling smoothly to 0 in the mortar; bricks 16×8 texels, rows offset by half.
+  auto height = [](float x, float y) {
+    const float row = std::floor(y / 8.0f);
+    const float bx = std::fmod(x + (std::fmod(row, 2.0f) != 0.0f ? 8.0f : 0.0f), 16.0f);
+    const float by = std::fmod(y, 8.0f);
+    const float edge = std::min(std::min(bx, 16.0f - bx), std::min(by, 8.0f - by));
+    const float t = glm::clamp((edge - 0.5f) / 1.5f, 0.0f, 1.0f);
+    return t * t * (3.0f - 2.0f * t);
+  };
+  Image colour(kSize, kSize), grey(kSize, kSize), normal(kSize, kSize);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const float fx = x + 0.5f, fy = y + 0.5f;
+      const float h = height(fx, fy);
+      const float shade = 0.85f + 0.15f * std::sin(3.0f * std::floor(fx / 16.0f) + 7.0f * std::floor(fy / 8.0f));
+      colour.at(x, y) = glm::mix(Vec3(0.75f, 0.72f, 0.65f), shade * Vec3(0.62f, 0.24f, 0.16f), h);
+      grey.at(x, y) = Vec3(h);
+      // Image rows run down, v runs up: ∂h/∂v = −∂h/∂row.
+      const float dhdu = (height(fx + 1.0f, fy) - height(fx - 1.0f, fy)) * 0.5f;
+      const float dhdv = -(height(fx, fy + 1.0f) - height(fx, fy - 1.0f)) * 0.5f;
+      const Vec3 n = glm::normalize(Vec3(-2.0f * dhdu, -2.0f * dhdv, 1.0f));
+      normal.at(x, y) = (n + 1.0f) * 0.5f;
+    }
+  BrickMaps maps{(dir / "bricks.png").string(), (dir / "bricks_height.png").string(), (dir / "bricks_normal.png").string()};
+  write_image(maps.colour, colour);  // sRGB-encoded, as a painted texture is
+  write_image(maps.height, grey, EncodeSettings{0.0f, OutputEncoding::linear});
+  write_image(maps.normal, normal, EncodeSettings{0.0f, OutputEncoding::linear});
+  return maps;
+}
+
+// Textures, bump and normal maps and vertex colours: the two back ends sample the same texels at the same
+// mip levels (the rasterizer's exact screen derivatives, the ray caster's ray differentials) and must
+// agree as closely as on untextured scenes.
+TEST(RayRasterAgreementTextures, TexturedBumpMappedAndNormalMapped) {
+  const auto dir = test::output_dir();
+  const BrickMaps maps = write_brick_maps(dir);
+  Scene s = small_scene(96, 73);
+  s.camera.eye = Vec3(0.6f, 1.4f, 3.6f);
+  s.camera.target = Vec3(0.0f, -0.1f, 0.0f);
+  s.settings.ambient = Vec3(0.15f);
+  const auto bumped = add_material(s, Vec3(0.9f), Vec3(0.3f), 24.0f, Vec3(0.0f), Vec3(0.3f));
+  s.materials[bumped].front.diffuse_map = maps.colour;
+  s.materials[bumped].front.bump_map = maps.height;
+  s.materials[bumped].front.bump_scale = 0.01f;
+  s.materials[bumped].back = s.materials[bumped].front;
+  const auto normal_mapped = add_material(s, Vec3(0.8f), Vec3(0.5f), 40.0f, Vec3(0.0f), Vec3(0.2f));
+  s.materials[normal_mapped].front.diffuse_map = maps.colour;
+  s.materials[normal_mapped].front.normal_map = maps.normal;
+  s.materials[normal_mapped].back = s.materials[normal_mapped].front;
+  const auto plain = add_material(s, Vec3(0.7f), Vec3(0.2f), 16.0f, Vec3(0.0f), Vec3(0.2f));
+  add_object(s, make_plane(Vec2(3.0f), 2, 2), bumped, translate(Vec3(0.0f, -0.6f, 0.0f)));
+  add_object(s, make_sphere(0.55f, 32, 16), normal_mapped, translate(Vec3(-0.35f, 0.0f, 0.0f)) * rotate(90.0f, Vec3(0, 1, 0)));
+  Mesh cube = make_cube(0.6f);  // vertex colours, no maps
+  for (std::size_t v = 0; v < cube.positions.size(); ++v) cube.colors.push_back(glm::abs(cube.normals[v]) * 0.7f + 0.3f);
+  add_object(s, cube, plain, translate(Vec3(0.75f, -0.3f, 0.2f)) * rotate(30.0f, Vec3(0, 1, 0)));
+  // A mirrored, normal-mapped torus: tangents turn around with the mirror.
+  add_object(s, make_torus(0.3f, 0.1f, 32, 16), normal_mapped,
+             translate(Vec3(0.5f, 0.35f, -0.5f)) * rotate(70.0f, Vec3(1, 0, 0)) * scale(Vec3(-1.0f, 1.0f, 1.0f)));
+  add_point_light(s, Vec3(1.5f, 3.0f, 2.5f), 300.0f);
+  s.lights.push_back(Light{DirectionalLight{Vec3(0.5f, -1.0f, -0.3f), Vec3(1.0f), 0.8f}});
+  for (LightingModel lighting : {LightingModel::lambert, LightingModel::phong, LightingModel::blinn_phong, LightingModel::gl})
+    for (ShadingModel shading : {ShadingModel::flat, ShadingModel::gouraud, ShadingModel::phong}) {
+      RenderSettings settings = s.settings;
+      settings.lighting = lighting;
+      settings.shading = shading;
+      const Image ray = render_ray(s, settings);
+      const Image raster = render_raster(s, settings);
+      const Agreement agreement = compare(s, settings, ray, raster);
+      const std::string name = std::string(to_string(lighting)) + "_" + std::string(to_string(shading));
+      std::printf("[ agree    ] textured %-22s %.4f of pixels within 1/255 (%d differ, %d off silhouettes)\n",
+                  name.c_str(), agreement.fraction, agreement.mismatches, agreement.off_silhouette);
+      if (agreement.fraction < 0.995 || agreement.off_silhouette > 0 || std::getenv("SHADELAB_SAVE_IMAGES")) {
+        save(ray, dir, name + "_ray");
+        save(raster, dir, name + "_raster");
+        save(agreement.diff, dir, name + "_diff");
+      }
+      EXPECT_GE(agreement.fraction, 0.995) << name << "; images in " << dir << "\n" << agreement.examples;
+      EXPECT_EQ(agreement.off_silhouette, 0) << name << "; images in " << dir << "\n" << agreement.examples;
+    }
+}
+
+}  // namespace

@@ -194,7 +194,8 @@ TEST(FrameCamera, ThreeQuarterViewFitsTheModel) {
           "transform": {"translate": [10, -2, 4]}}]})",
       "s.json");
   frame_camera(scene);
-  EXPECT_TRUE(test::near_vec(scene.camera.target, Vec3(10, -2, 4), 1e-5f));
+  // The target centres the projected extent, which for a tessellated sphere lies within a hair of its centre.
+  EXPECT_TRUE(test::near_vec(scene.camera.target, Vec3(10, -2, 4), 0.01f));
   const Vec3 to_eye = glm::normalize(scene.camera.eye - scene.camera.target);
   EXPECT_NEAR(to_eye.y, std::sin(radians(25.0f)), 1e-5f);                 // elevation 25°
   EXPECT_NEAR(std::atan2(to_eye.x, to_eye.z), radians(35.0f), 1e-5f);     // azimuth 35° from +Z

@@ -7,11 +7,17 @@
 #include "shadelab/image/image.hpp"
 #include "shadelab/raster/shadow_map.hpp"
 #include "shadelab/scene/scene.hpp"
+#include "shadelab/shading/texture.hpp"
 
 namespace shadelab {
 
 // Renders `scene` with the built-in shaders for settings.lighting and settings.shading; with
 // settings.shadows, with shadow maps of the sizes in `shadow_options` (shadow_map.hpp).
+// The scene's textures are loaded first (load_textures: a bad file throws InputError before any pixel);
+// objects with maps or vertex colours are drawn with the textured shaders (textured_shaders.hpp).
 Image render_raster(const Scene& scene, const RenderSettings& settings, const ShadowMapOptions& shadow_options = {});
+// The same with textures already loaded (a filter other than trilinear, a model's embedded images).
+Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                    const ShadowMapOptions& shadow_options = {});
 
 }  // namespace shadelab

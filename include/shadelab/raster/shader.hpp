@@ -46,6 +46,8 @@ struct VertexInput {
   Vec3 normal{0.0f};
   Vec2 uv{0.0f};
   std::uint32_t index = 0;  // the vertex's index in the mesh
+  Vec3 colour{1.0f};        // the vertex colour, white where the mesh has none
+  Vec4 tangent{0.0f};       // xyz tangent along +u, w handedness (zero where the mesh has none)
 };
 
 // N floats passed from the vertex to the fragment stage, with helpers to store vectors in them.

@@ -32,18 +32,23 @@ struct RenderTarget {
   void clear(Vec3 background);
 };
 
-// The vertex attributes and triangles of one draw. `normals` and `uvs` are empty or one per position.
+// The vertex attributes and triangles of one draw. `normals`, `uvs`, `colors` and `tangents` are empty
+// or one per position.
 struct MeshView {
   std::span<const Vec3> positions;
   std::span<const Vec3> normals;
   std::span<const Vec2> uvs;
   std::span<const std::uint32_t> indices;  // three per triangle
+  std::span<const Vec3> colors = {};    // linear RGB vertex colours
+  std::span<const Vec4> tangents = {};  // xyz tangent, w handedness (Mesh::tangents)
 
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
-inline MeshView view_of(const Mesh& mesh) { return MeshView{mesh.positions, mesh.normals, mesh.uvs, mesh.indices}; }
+inline MeshView view_of(const Mesh& mesh) {
+  return MeshView{mesh.positions, mesh.normals, mesh.uvs, mesh.indices, mesh.colors, mesh.tangents};
+}
 
 // Throws InputError when the view is inconsistent (an index out of range, attribute counts that differ
 // from the position count, an index count that is not a multiple of 3).

@@ -43,6 +43,8 @@ ShadedVertices<S> vertex_stage(const S& shader, const MeshView& mesh, int thread
       in.position = mesh.positions[v];
       if (!mesh.normals.empty()) in.normal = mesh.normals[v];
       if (!mesh.uvs.empty()) in.uv = mesh.uvs[v];
+      if (!mesh.colors.empty()) in.colour = mesh.colors[v];
+      if (!mesh.tangents.empty()) in.tangent = mesh.tangents[v];
       in.index = static_cast<std::uint32_t>(v);
       out.clip_positions[v] = shader.vertex(in, out.varyings[v]);
     }

@@ -27,6 +27,10 @@
 //  * Russian roulette from the fourth vertex on, survival = min(max β, 0.95), unbiased.
 //  * The shading normal is the interpolated one (or the geometric one with flat shading), turned to
 //    the side the ray arrives from; light never passes below the geometric surface.
+//  * Textures (shading/surface.hpp): ρd is multiplied by the diffuse texel and the vertex colour, and the
+//    shading normal is bump- or normal-mapped (under every shading setting: the path tracer shades per
+//    hit), before the energy-conserving scale; the mip level comes from the camera ray's differentials at
+//    the first hit, level 0 (bilinear) after a bounce. Emission and ρs are not textured.
 //  * settings.lighting, cull and the camera's near/far planes do not apply: the path tracer has its
 //    own BRDF and sees every face at any distance.
 //  * Pixel samples are jittered uniformly inside the pixel (box filter); the random numbers of sample

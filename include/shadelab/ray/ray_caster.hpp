@@ -13,6 +13,7 @@
 #include "shadelab/ray/world.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "shadelab/shading/lighting.hpp"
+#include "shadelab/shading/texture.hpp"
 
 namespace shadelab {
 
@@ -23,7 +24,33 @@ namespace shadelab {
 // property of the pixel's point even where lighting is not: with flat and Gouraud shading a pixel that
 // some light does not reach takes the centroid's (or the vertices', interpolated) colour lit by the
 // lights it does reach. Bit-identical for any settings.threads.
+// Textures: loaded first (load_textures: a bad file throws InputError before any ray), then sampled at
+// each hit as the rasterizer samples them (shading/surface.hpp), with the mip level from ray
+// differentials (camera_differentials below).
 Image render_ray(const Scene& scene, const RenderSettings& settings);
+// The same with textures already loaded (a filter other than trilinear, a model's embedded images).
+Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures);
+
+// Ray differentials of the camera's primary rays (Igehy 1999), per pixel step in x and y. Perspective:
+// the ray through pixel (x, y) is eye + t·d(x, y) with d = R·(X·tan(fov/2)·aspect, Y·tan(fov/2), −1)
+// (R the camera's rotation, X and Y its NDC), so ∂d/∂x = R·(2·tan·aspect/W, 0, 0) and
+// ∂d/∂y = R·(0, −2·tan/H, 0); orthographic: the origin moves, ∂o/∂x = R·(height·aspect/W, 0, 0),
+// ∂o/∂y = R·(0, −height/H, 0), along the fixed forward direction.
+struct CameraDifferentials {
+  bool orthographic = false;
+  Vec3 eye{0.0f};
+  Vec3 forward{0.0f, 0.0f, -1.0f};
+  Vec3 dx{0.0f}, dy{0.0f};  // ∂d/∂x, ∂d/∂y (perspective) or ∂o/∂x, ∂o/∂y (orthographic)
+};
+CameraDifferentials camera_differentials(const Camera& camera, int width, int height);
+
+// The texture footprint ∂uv/∂x, ∂uv/∂y at point p of triangle t seen by a primary ray. The hit moves on
+// the triangle's plane (normal n) as the pixel moves (Igehy 1999, eq. for a transfer to a plane):
+//   perspective  ∂P/∂x = τ·(∂d/∂x − (∂d/∂x·n)/(d·n)·d),  d = (P − eye)/τ, τ = (P − eye)·forward
+//   orthographic ∂P/∂x = ∂o/∂x − (∂o/∂x·n)/(f·n)·f
+// and the uvs follow through the barycentrics, ∂b1 = ∂P·(e2 × n)/|n|², ∂b2 = ∂P·(n × e1)/|n|²,
+// ∂uv = ∂b1·(uv1 − uv0) + ∂b2·(uv2 − uv0) — the same exact derivative the rasterizer takes at a pixel centre.
+TextureFootprint hit_footprint(const CameraDifferentials& camera, const WorldGeometry& world, std::size_t t, Vec3 p);
 
 // Whether the light is unoccluded from surface point p, seen from the side of the geometric normal ng:
 // a shadow ray from p, offset off the surface along ng, to the light's position, or to infinity for a

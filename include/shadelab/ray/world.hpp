@@ -28,6 +28,12 @@ struct WorldGeometry {
   // The model-space face normal through the normal matrix: the flat-shading normal. Equal to the
   // geometric normal except on mirrored objects, where it keeps pointing outward like the vertex normals.
   std::vector<Vec3> flat_normals;
+  // Per vertex for texturing, each empty when no object needs it: uvs where any mesh has them (0 on the
+  // others), vertex colours where any mesh has them (1 on the others), world tangents (M·T, handedness
+  // w·sign det M) where a material has a normal map (from the mesh, or compute_tangents).
+  std::vector<Vec2> uvs;
+  std::vector<Vec3> colors;
+  std::vector<Vec4> tangents;
   Bvh bvh;  // over the triangles in this order (its ids index the arrays above)
   float scale = 1.0f;  // the largest absolute world coordinate (at least 1e-3): for ray offsets
 
@@ -36,6 +42,14 @@ struct WorldGeometry {
   // The interpolated world position b0·p0 + b1·p1 + b2·p2.
   Vec3 position_at(std::size_t t, Vec3 b) const {
     return b.x * positions[vertex(t, 0)] + b.y * positions[vertex(t, 1)] + b.z * positions[vertex(t, 2)];
+  }
+  Vec2 uv(std::size_t t, int k) const { return uvs.empty() ? Vec2(0.0f) : uvs[vertex(t, k)]; }
+  Vec2 uv_at(std::size_t t, Vec3 b) const { return b.x * uv(t, 0) + b.y * uv(t, 1) + b.z * uv(t, 2); }
+  Vec3 color(std::size_t t, int k) const { return colors.empty() ? Vec3(1.0f) : colors[vertex(t, k)]; }
+  Vec3 color_at(std::size_t t, Vec3 b) const { return b.x * color(t, 0) + b.y * color(t, 1) + b.z * color(t, 2); }
+  Vec4 tangent_at(std::size_t t, Vec3 b) const {
+    if (tangents.empty()) return Vec4(0.0f);
+    return b.x * tangents[vertex(t, 0)] + b.y * tangents[vertex(t, 1)] + b.z * tangents[vertex(t, 2)];
   }
   // The interpolated vertex normal, renormalised (Phong shading's normal).
   Vec3 normal_at(std::size_t t, Vec3 b) const;

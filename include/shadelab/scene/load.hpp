@@ -4,10 +4,12 @@
 // path, and what was expected.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "shadelab/image/image.hpp"
+#include "shadelab/scene/framing.hpp"
 #include "shadelab/scene/scene.hpp"
 
 namespace shadelab {
@@ -59,11 +61,18 @@ ModelStats model_stats(const ModelData& model);
 // Exposed for tests; scene_from_model calls it.
 void light_model_scene(Scene& scene, std::vector<Light> file_lights);
 
-// A scene around a model file: the model framed by a three-quarter view and lit by a default rig.
-Scene scene_from_model(const std::string& path);
+// How scene_from_model points its camera.
+struct ModelFraming {
+  ViewDirection direction = kThreeQuarterView;
+  Projection projection = Projection::perspective;
+  std::optional<double> aspect;   // width / height of the picture to come; default: the scene settings'
+  bool camera_from_file = false;  // the file's first camera instead of a framed one (InputError if none)
+};
 
-// Places the camera so that the scene's bounds fill the view from a three-quarter angle.
-void frame_camera(Scene& scene);
+// A scene around a model file: the model framed (frame_camera) from `framing.direction`, or seen
+// through the file's own camera, and lit by the file's lights or by a default rig placed around the
+// camera.
+Scene scene_from_model(const std::string& path, const ModelFraming& framing = {});
 
 // The built-in scenes: "showcase" (the default), "cornell", "spheres".
 std::vector<std::string> builtin_scene_names();

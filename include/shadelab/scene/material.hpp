@@ -7,6 +7,10 @@
 
 namespace shadelab {
 
+// How texture coordinates outside [0,1] map into a texture (OpenGL's GL_REPEAT, GL_CLAMP_TO_EDGE,
+// GL_MIRRORED_REPEAT). A scene material's "wrap" key; every map of that material side uses it.
+enum class TextureWrap { repeat, clamp, mirror };
+
 // One side of a material. Defaults are OpenGL's glMaterial defaults.
 struct SurfaceMaterial {
   Vec3 ambient{0.2f};   // ρa
@@ -18,6 +22,7 @@ struct SurfaceMaterial {
   std::string bump_map;
   float bump_scale = 1.0f;
   std::string normal_map;
+  TextureWrap wrap = TextureWrap::repeat;
 };
 
 struct Material {

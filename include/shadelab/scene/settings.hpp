@@ -36,7 +36,27 @@ struct RenderSettings {
   int samples_per_pixel = 64;
   std::uint64_t seed = 1;
   int max_depth = 8;         // path vertices after the camera; 1 = direct lighting only
+  // Anti-aliasing (raster and ray): samples per pixel on a regular √N × √N grid, box-filtered; N a
+  // perfect square. The path tracer ignores it: its `samples_per_pixel` are jittered inside each pixel.
+  int samples = 1;
+  // Coverage in Image::alpha: 0 where the camera saw nothing, 1 where it saw the scene, fractions on
+  // anti-aliased edges (whose colour is then the covered part's, not premultiplied).
+  bool transparent = false;
 };
+
+// The most samples per pixel `samples` may ask for (a 16 × 16 grid).
+inline constexpr int kMaxSamples = 256;
+// The most pixels a supersampled render may hold at once: 2^24, about 330 MB of colour, coverage and
+// depth. Larger requests are refused rather than banded.
+inline constexpr long long kMaxSupersampledPixels = 1LL << 24;
+
+// The side of the sample grid for `samples` per pixel: √samples where that is a whole number and
+// samples is in 1..kMaxSamples, else 0.
+constexpr int supersampling_grid(int samples) {
+  for (int side = 1; side * side <= kMaxSamples; ++side)
+    if (side * side == samples) return side;
+  return 0;
+}
 
 // The largest image side a render accepts (absurd sizes are refused, not attempted).
 inline constexpr int kMaxImageSide = 16384;

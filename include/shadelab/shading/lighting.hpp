@@ -126,8 +126,24 @@ LightIncidence light_incidence(const ShadingLight& light, Vec3 p);
 Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Material& material,
            std::span<const float> visibility = {});
 
+// The numbers of one material side that lighting reads: a SurfaceMaterial without its texture paths,
+// or with its textures already applied at a point (surface.hpp). Plain floats, so a textured pixel can
+// build one without copying the material's strings.
+struct SurfaceColours {
+  Vec3 ambient{0.2f};
+  Vec3 diffuse{0.8f};
+  Vec3 specular{0.0f};
+  Vec3 emission{0.0f};
+  float shininess = 0.0f;
+};
+inline SurfaceColours colours_of(const SurfaceMaterial& m) {
+  return SurfaceColours{m.ambient, m.diffuse, m.specular, m.emission, m.shininess};
+}
+
 // The same with the side already chosen and the normal already oriented.
 Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 normal, const SurfaceMaterial& material,
+                std::span<const float> visibility = {});
+Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 normal, const SurfaceColours& colours,
                 std::span<const float> visibility = {});
 
 }  // namespace shadelab

@@ -1,0 +1,96 @@
+// src/shading/texture_set.cpp — loading the textures of a scene's materials, once per render.
+//
+// Owns: which files are read, how (colour or data), and the errors a user sees for a bad texture.
+// Must not touch: sampling (texture.cpp), file formats (the image module's read_image).
+#include <algorithm>
+#include <charconv>
+#include <map>
+#include <utility>
+
+#include "shadelab/core/error.hpp"
+#include "shadelab/image/io.hpp"
+#include "shadelab/shading/texture.hpp"
+
+namespace shadelab {
+namespace {
+
+constexpr std::string_view kEmbeddedPrefix = "embedded:";
+
+// Float formats hold linear values already: an sRGB curve on them would be applied twice.
+bool is_float_file(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == "pfm" || ext == "exr" || ext == "hdr";
+}
+
+struct Loader {
+  const Scene& scene;
+  const TextureOptions& options;
+  TextureSet& set;
+  std::map<std::pair<std::string, TextureEncoding>, const Texture*> loaded;
+
+  // The texture for one map of material `m` (`key` names the map in messages); null when it is dropped.
+  const Texture* get(const std::string& path, TextureEncoding encoding, const Material& m, const char* key) {
+    if (path.empty()) return nullptr;
+    const auto found = loaded.find({path, encoding});
+    if (found != loaded.end()) return found->second;
+    const Texture* texture = nullptr;
+    if (path.starts_with(kEmbeddedPrefix)) {
+      std::size_t index = 0;
+      const std::string_view number = std::string_view(path).substr(kEmbeddedPrefix.size());
+      const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), index);
+      if (error == std::errc() && end == number.data() + number.size() && index < options.embedded.size()) {
+        set.textures.push_back(Texture::from_image(options.embedded[index], encoding));
+        texture = &set.textures.back();
+      } else {
+        // The hook for a model's own images: until the scene carries them, the map is left out.
+        set.warnings.push_back("material \"" + m.name + "\": " + key + " " + path +
+                               " is an embedded image this render was not given; the map is ignored");
+      }
+    } else {
+      Image image;
+      try {
+        image = read_image(path);
+      } catch (const InputError& e) {
+        // One line: the file, then which material wants it, then why it failed.
+        throw InputError(path, "material \"" + m.name + "\" " + key,
+                         "cannot read the texture: " + (e.message().empty() ? std::string(e.what()) : e.message()));
+      }
+      const TextureEncoding stored = is_float_file(path) ? TextureEncoding::linear : encoding;
+      set.textures.push_back(Texture::from_image(image, stored));
+      texture = &set.textures.back();
+    }
+    loaded[{path, encoding}] = texture;
+    return texture;
+  }
+
+  SurfaceTextures side(const SurfaceMaterial& s, const Material& m) {
+    SurfaceTextures t;
+    t.diffuse = get(s.diffuse_map, TextureEncoding::srgb, m, "diffuse_map");
+    t.bump = get(s.bump_map, TextureEncoding::linear, m, "bump_map");
+    t.normal = get(s.normal_map, TextureEncoding::linear, m, "normal_map");
+    t.bump_scale = s.bump_scale;
+    t.wrap = s.wrap;
+    t.filter = options.filter;
+    return t;
+  }
+};
+
+}  // namespace
+
+TextureSet load_textures(const Scene& scene, const TextureOptions& options) {
+  TextureSet set;
+  Loader loader{scene, options, set, {}};
+  set.materials.reserve(scene.materials.size());
+  for (const Material& m : scene.materials) {
+    MaterialTextures textures;
+    textures.front = loader.side(m.front, m);
+    textures.back = loader.side(m.back, m);
+    set.materials.push_back(textures);
+  }
+  return set;
+}
+
+}  // namespace shadelab

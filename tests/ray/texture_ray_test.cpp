@@ -1,0 +1,145 @@
+// tests/ray/texture_ray_test.cpp — textures, bump and normal maps and vertex colours in the ray back ends.
+//
+// Owns: the ray caster's and path tracer's texture paths against analytic radiance (the same scenes as
+// tests/raster/texture_raster_test.cpp), ray differentials against the rasterizer's derivatives, and the
+// moiré measure with ray differentials. Must not touch: library code.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "shadelab/ray/path_tracer.hpp"
+#include "shadelab/ray/ray_caster.hpp"
+#include "shading/texture_scenes.hpp"
+#include "support/support.hpp"
+
+namespace {
+
+using namespace shadelab;
+using namespace shadelab::texture_test;
+
+const Vec3 kLightDirection = glm::normalize(Vec3(-1.0f, -1.0f, 0.0f));
+float lambert_radiance(Vec3 n) { return 0.8f / kPi * std::max(glm::dot(n, -kLightDirection), 0.0f); }
+
+TEST(TextureRay, BumpMappedSineRidgeShadesWithTheAnalyticNormal) {
+  const auto dir = test::output_dir();
+  Scene s = top_view_scene(128, kLightDirection);
+  s.materials[0].front.bump_map = write_ridge_height(dir);
+  s.materials[0].front.bump_scale = 0.15f;
+  s.materials[0].back = s.materials[0].front;
+  const Image image = render_ray(s, s.settings);
+  double worst = 0.0;
+  for (int y = 4; y < 124; y += 8)
+    for (int x = 2; x < 126; ++x) {
+      const double u = top_view_u(x, 128);
+      const Vec3 n = glm::normalize(Vec3(static_cast<float>(-0.15 * ridge_slope(u) / 2.0), 1.0f, 0.0f));
+      worst = std::max(worst, static_cast<double>(std::abs(image.at(x, y).r - lambert_radiance(n))));
+    }
+  std::printf("[ bump     ] ray: worst |L − L_analytic| %.2e\n", worst);
+  EXPECT_LT(worst, 2e-3 * lambert_radiance(Vec3(0, 1, 0)));
+}
+
+TEST(TextureRay, ConstantTiltedNormalMapShadesLikeATiltedPlane) {
+  const auto dir = test::output_dir();
+  Scene mapped = top_view_scene(64, kLightDirection);
+  mapped.settings.lighting = LightingModel::blinn_phong;
+  mapped.materials[0].front.specular = Vec3(0.5f);
+  mapped.materials[0].front.shininess = 8.0f;
+  mapped.materials[0].front.normal_map = write_map(dir, "tilted.pfm", 4, 4, [](int, int) {
+    return (Vec3(0.5f, 0.0f, std::sqrt(3.0f) / 2.0f) + 1.0f) * 0.5f;
+  });
+  mapped.materials[0].back = mapped.materials[0].front;
+  Scene tilted = mapped;
+  tilted.materials[0].front.normal_map.clear();
+  tilted.materials[0].back = tilted.materials[0].front;
+  tilted.objects[0].transform = rotate(-30.0f, Vec3(0, 0, 1));
+  const Image a = render_ray(mapped, mapped.settings), b = render_ray(tilted, tilted.settings);
+  EXPECT_LT(glm::length(a.at(32, 32) - b.at(32, 32)), 1e-5f) << a.at(32, 32).r << " vs " << b.at(32, 32).r;
+}
+
+TEST(TextureRay, RayDifferentialsGiveTheExactFootprintOfAPlane) {
+  // Seen straight down by an orthographic camera filling 128 pixels with the 2-unit plane, u moves by
+  // 1/128 per pixel in x and v by 1/128 per pixel down the image (image y = world +z = +v).
+  const Scene s = top_view_scene(128, kLightDirection);
+  const WorldGeometry world = build_world_geometry(s);
+  const CameraDifferentials camera = camera_differentials(s.camera, 128, 128);
+  const TextureFootprint f = hit_footprint(camera, world, 0, world.position_at(0, Vec3(1.0f / 3.0f)));
+  EXPECT_NEAR(f.duv_dx.x, 1.0f / 128.0f, 1e-7f);
+  EXPECT_NEAR(f.duv_dx.y, 0.0f, 1e-7f);
+  EXPECT_NEAR(f.duv_dy.x, 0.0f, 1e-7f);
+  EXPECT_NEAR(f.duv_dy.y, 1.0f / 128.0f, 1e-7f);
+  // Perspective: a plane facing the camera at distance d; a pixel spans 2·d·tan(fov/2)/H world units.
+  Scene p = s;
+  p.camera = Camera{};
+  p.camera.eye = Vec3(0.0f, 4.0f, 0.0f);
+  p.camera.up = Vec3(0.0f, 0.0f, -1.0f);
+  p.camera.fov_y = 30.0f;
+  const WorldGeometry w2 = build_world_geometry(p);
+  const CameraDifferentials c2 = camera_differentials(p.camera, 100, 100);
+  const TextureFootprint centre = hit_footprint(c2, w2, 0, Vec3(0.0f, 0.0f, 0.0f));
+  const float texel = 2.0f * 4.0f * std::tan(radians(15.0f)) / 100.0f / 2.0f;  // world per pixel / plane size
+  EXPECT_NEAR(centre.duv_dx.x, texel, 1e-6f);
+  EXPECT_NEAR(centre.duv_dy.y, texel, 1e-6f);
+}
+
+TEST(TextureRay, TrilinearWithRayDifferentialsRemovesTheMoire) {
+  const auto dir = test::output_dir();
+  constexpr int kSize = 128, kSuper = 8;
+  Scene s = grazing_checker_scene(write_checker(dir, 64, 8), kSize);
+  s.settings.background = Vec3(1.0f, 0.0f, 0.0f);
+  const Image nearest = render_ray(s, s.settings, load_textures(s, {TextureFilter::nearest, {}}));
+  const Image trilinear = render_ray(s, s.settings, load_textures(s, {TextureFilter::trilinear, {}}));
+  RenderSettings big = s.settings;
+  big.width = big.height = kSize * kSuper;
+  const Image reference = box_down(render_ray(s, big, load_textures(s, {TextureFilter::bilinear, {}})), kSuper);
+  int top = 0;
+  while (top < kSize && reference.at(kSize / 2, top) == s.settings.background) ++top;
+  const int y0 = top + 1, y1 = top + kSize / 8;
+  const double e_nearest = mean_squared_difference(nearest, reference, y0, y1);
+  const double e_trilinear = mean_squared_difference(trilinear, reference, y0, y1);
+  const double h_nearest = laplacian_energy(nearest, y0, y1), h_trilinear = laplacian_energy(trilinear, y0, y1);
+  std::printf("[ moire    ] ray rows %d-%d: mean squared error vs 8x8 supersampled: nearest %.4f trilinear %.4f "
+              "(ratio %.3f); Laplacian energy nearest %.4f trilinear %.4f\n",
+              y0, y1, e_nearest, e_trilinear, e_trilinear / e_nearest, h_nearest, h_trilinear);
+  EXPECT_LT(e_trilinear, e_nearest / 3.0);
+  EXPECT_LT(h_trilinear, h_nearest / 3.0);
+}
+
+TEST(TextureRay, VertexColoursModulateDiffuseInTheRayCasterAndThePathTracer) {
+  const Vec3 colour(1.0f, 0.5f, 0.25f);
+  Scene coloured = top_view_scene(16, Vec3(0.0f, -1.0f, 0.0f));
+  coloured.meshes[0].colors.assign(coloured.meshes[0].positions.size(), colour);
+  Scene folded = top_view_scene(16, Vec3(0.0f, -1.0f, 0.0f));
+  folded.materials[0].front.diffuse *= colour;
+  folded.materials[0].back = folded.materials[0].front;
+  for (ShadingModel shading : {ShadingModel::flat, ShadingModel::gouraud, ShadingModel::phong}) {
+    coloured.settings.shading = folded.settings.shading = shading;
+    const Image a = render_ray(coloured, coloured.settings), b = render_ray(folded, folded.settings);
+    EXPECT_LT(glm::length(a.at(8, 8) - b.at(8, 8)), 1e-6f) << to_string(shading);
+  }
+  // The path tracer, direct light only: radiance ρd·c/π·E on a plane facing a directional light.
+  RenderSettings path = coloured.settings;
+  path.samples_per_pixel = 1;
+  path.max_depth = 1;
+  const Image traced = render_path(coloured, path).image;
+  const Vec3 expected = 0.8f * colour / kPi;
+  EXPECT_LT(glm::length(traced.at(8, 8) - expected), 1e-5f) << traced.at(8, 8).r << " " << traced.at(8, 8).g;
+}
+
+TEST(TextureRay, PathTracerReadsTheDiffuseMapAndTheNormalMap) {
+  const auto dir = test::output_dir();
+  Scene s = top_view_scene(16, kLightDirection);
+  s.materials[0].front.diffuse_map = write_map(dir, "half.pfm", 2, 2, [](int, int) { return Vec3(0.5f); });
+  s.materials[0].front.normal_map = write_map(dir, "tilted.pfm", 2, 2, [](int, int) {
+    return (Vec3(0.5f, 0.0f, std::sqrt(3.0f) / 2.0f) + 1.0f) * 0.5f;
+  });
+  s.materials[0].back = s.materials[0].front;
+  RenderSettings path = s.settings;
+  path.samples_per_pixel = 1;
+  path.max_depth = 1;
+  const Image traced = render_path(s, path).image;
+  // ρd·T/π·E·cos θ', with N' the tilted normal (sin 30°, cos 30°, 0).
+  const float expected = 0.5f * lambert_radiance(Vec3(0.5f, std::sqrt(3.0f) / 2.0f, 0.0f));
+  EXPECT_NEAR(traced.at(8, 8).r, expected, 1e-5f);
+}
+
+}  // namespace

@@ -1,0 +1,133 @@
+// tests/shading/texture_scenes.hpp — small textured scenes shared by the raster and ray texture tests.
+//
+// Owns: test-only scene builders and texture files written at test time (PFM for exact values, PNG
+// where a user's 8-bit file matters). Must not touch: library code.
+#pragma once
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "shadelab/core/transform.hpp"
+#include "shadelab/image/io.hpp"
+#include "shadelab/scene/primitives.hpp"
+#include "shadelab/scene/scene.hpp"
+
+namespace shadelab::texture_test {
+
+// h(u) = sin²(πu), one ridge across the plane, and its slope π·sin(2πu).
+inline double ridge(double u) { return std::sin(kPiD * u) * std::sin(kPiD * u); }
+inline double ridge_slope(double u) { return kPiD * std::sin(2.0 * kPiD * u); }
+
+// Writes a W×H float image (PFM, exact) whose texel (i, j), j from the bottom, is f(i, j).
+template <class F>
+std::string write_map(const std::filesystem::path& dir, const std::string& name, int w, int h, F f) {
+  Image image(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) image.at(i, h - 1 - j) = f(i, j);
+  const std::string path = (dir / name).string();
+  write_image(path, image, EncodeSettings{0.0f, OutputEncoding::linear});
+  return path;
+}
+
+inline std::string write_ridge_height(const std::filesystem::path& dir) {
+  return write_map(dir, "ridge.pfm", 256, 4, [](int i, int) { return Vec3(static_cast<float>(ridge((i + 0.5) / 256.0))); });
+}
+
+// A checkerboard of `checks` × `checks` squares of `texels` texels each, black and white, 8-bit PNG.
+inline std::string write_checker(const std::filesystem::path& dir, int checks, int texels) {
+  const int n = checks * texels;
+  return write_map(dir, "checker.png", n, n,
+                   [&](int i, int j) { return Vec3(static_cast<float>((i / texels + j / texels) % 2)); });
+}
+
+// A 2×2 plane (uv = (x + 1, z + 1)/2) seen straight down by an orthographic camera that fills a
+// size×size image with it (image x = world +x), under a directional light, no ambient, linear output.
+inline Scene top_view_scene(int size, Vec3 light_direction) {
+  Scene s;
+  s.name = "texture test";
+  s.settings.width = s.settings.height = size;
+  s.settings.ambient = Vec3(0.0f);
+  s.settings.output = OutputEncoding::linear;
+  s.settings.lighting = LightingModel::lambert;
+  s.settings.shading = ShadingModel::phong;
+  s.settings.threads = 2;
+  s.camera.projection_type = Projection::orthographic;
+  s.camera.eye = Vec3(0.0f, 5.0f, 0.0f);
+  s.camera.target = Vec3(0.0f);
+  s.camera.up = Vec3(0.0f, 0.0f, -1.0f);
+  s.camera.height = 2.0f;
+  Material m;
+  m.name = "plane";
+  m.front.ambient = Vec3(0.0f);
+  m.front.diffuse = Vec3(0.8f);
+  m.back = m.front;
+  s.materials.push_back(m);
+  s.meshes.push_back(make_plane(Vec2(2.0f), 4, 4));
+  s.objects.push_back(Object{0, 0, Mat4(1.0f)});
+  s.lights.push_back(Light{DirectionalLight{light_direction, Vec3(1.0f), 1.0f}});
+  return s;
+}
+
+// The world x of pixel column x in top_view_scene, and the plane's u there.
+inline float top_view_u(int x, int size) { return ((static_cast<float>(x) + 0.5f) / static_cast<float>(size) * 2.0f - 1.0f + 1.0f) * 0.5f; }
+
+// A large checkered floor seen at a grazing angle by a perspective camera, lit from above.
+inline Scene grazing_checker_scene(const std::string& checker, int size) {
+  Scene s;
+  s.name = "grazing checker";
+  s.settings.width = s.settings.height = size;
+  s.settings.ambient = Vec3(0.0f);
+  s.settings.output = OutputEncoding::linear;
+  s.settings.lighting = LightingModel::lambert;
+  s.settings.shading = ShadingModel::phong;
+  s.settings.threads = 2;
+  s.camera.eye = Vec3(0.0f, 0.6f, 10.0f);
+  s.camera.target = Vec3(0.0f, 0.35f, 0.0f);
+  s.camera.fov_y = 40.0f;
+  s.camera.far = 200.0f;
+  Material m;
+  m.name = "floor";
+  m.front.ambient = Vec3(0.0f);
+  m.front.diffuse = Vec3(1.0f);
+  m.front.diffuse_map = checker;
+  m.back = m.front;
+  s.materials.push_back(m);
+  s.meshes.push_back(make_plane(Vec2(40.0f), 1, 1));
+  s.objects.push_back(Object{0, 0, translate(Vec3(0.0f, 0.0f, -8.0f))});
+  s.lights.push_back(Light{DirectionalLight{Vec3(0.0f, -1.0f, 0.0f), Vec3(1.0f), kPi}});  // radiance = ρ·texel
+  return s;
+}
+
+// The mean over rows [y0, y1) of (a − b)² (first channel) and of the squared discrete Laplacian of a.
+inline double mean_squared_difference(const Image& a, const Image& b, int y0, int y1) {
+  double sum = 0.0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < a.width; ++x, ++n) sum += std::pow(double(a.at(x, y).r) - double(b.at(x, y).r), 2.0);
+  return n ? sum / n : 0.0;
+}
+inline double laplacian_energy(const Image& a, int y0, int y1) {
+  double sum = 0.0;
+  int n = 0;
+  for (int y = std::max(1, y0); y < std::min(a.height - 1, y1); ++y)
+    for (int x = 1; x + 1 < a.width; ++x, ++n) {
+      const double l = 4.0 * a.at(x, y).r - a.at(x - 1, y).r - a.at(x + 1, y).r - a.at(x, y - 1).r - a.at(x, y + 1).r;
+      sum += l * l;
+    }
+  return n ? sum / n : 0.0;
+}
+// `big` box-filtered down by `factor` on each axis.
+inline Image box_down(const Image& big, int factor) {
+  Image small(big.width / factor, big.height / factor);
+  for (int y = 0; y < small.height; ++y)
+    for (int x = 0; x < small.width; ++x) {
+      Vec3 sum(0.0f);
+      for (int j = 0; j < factor; ++j)
+        for (int i = 0; i < factor; ++i) sum += big.at(x * factor + i, y * factor + j);
+      small.at(x, y) = sum / static_cast<float>(factor * factor);
+    }
+  return small;
+}
+
+}  // namespace shadelab::texture_test
