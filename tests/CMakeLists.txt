@@ -52,8 +52,11 @@ else()
 endif()
 
 # The installed package works for another project: find_package(shadelab) and shadelab::shadelab.
-add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# (Not in a sanitizer build: the consumer, built plainly, could not link the instrumented libraries.)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
 
 # The README's user-shader example runs and writes its picture.
 add_test(NAME examples.lecture_shader COMMAND lecture_shader ${CMAKE_CURRENT_BINARY_DIR}/output/lecture_shader.png)
