@@ -277,8 +277,8 @@ Scene scene_from_model(const std::string& path, const ModelFraming& framing) {
     throw InputError(path, "", "the file has no camera (--camera-from-file needs a glTF camera)");
   Scene scene;
   scene.name = path;
-  scene.materials = std::move(model.materials);
   scene.warnings = std::move(model.warnings);
+  adopt_model_materials(scene, model, path);
   scene.settings.two_sided = model.two_sided;
   const Mat4 placement = model.z_up ? rotate(-90.0f, Vec3(1.0f, 0.0f, 0.0f)) : Mat4(1.0f);  // +Z up -> +Y up
   for (std::size_t i = 0; i < model.meshes.size(); ++i) {

@@ -85,8 +85,7 @@ const SceneParse::LoadedModel& load_mesh_file(const JsonNode& node, SceneParse& 
 
   ModelData model = load_model(path);
   SceneParse::LoadedModel loaded;
-  const auto first_material = static_cast<std::uint32_t>(parse.scene.materials.size());
-  for (Material& m : model.materials) parse.scene.materials.push_back(std::move(m));
+  const std::uint32_t first_material = adopt_model_materials(parse.scene, model, path);
   for (std::size_t i = 0; i < model.meshes.size(); ++i) {
     loaded.meshes.push_back(static_cast<std::uint32_t>(parse.scene.meshes.size()));
     loaded.materials.push_back(first_material + model.mesh_materials[i]);

@@ -41,8 +41,11 @@ struct Loader {
       std::size_t index = 0;
       const std::string_view number = std::string_view(path).substr(kEmbeddedPrefix.size());
       const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), index);
-      if (error == std::errc() && end == number.data() + number.size() && index < options.embedded.size()) {
-        set.textures.push_back(Texture::from_image(options.embedded[index], encoding));
+      // The scene's own images (from its model files) unless the caller gives others.
+      const std::span<const Image> images = options.embedded.empty() ? std::span<const Image>(scene.images)
+                                                                      : options.embedded;
+      if (error == std::errc() && end == number.data() + number.size() && index < images.size()) {
+        set.textures.push_back(Texture::from_image(images[index], encoding));
         texture = &set.textures.back();
       } else {
         // The hook for a model's own images: until the scene carries them, the map is left out.

@@ -69,6 +69,12 @@ struct ModelFraming {
   bool camera_from_file = false;  // the file's first camera instead of a framed one (InputError if none)
 };
 
+// Moves a model's materials and embedded images into `scene` (renumbering "embedded:N" references),
+// and returns the index of its first material. A texture file the model names but that does not
+// exist is a warning and the map is dropped: model files come from elsewhere and often name textures
+// they do not ship (a scene file's own maps stay strict).
+std::uint32_t adopt_model_materials(Scene& scene, ModelData& model, const std::string& path);
+
 // A scene around a model file: the model framed (frame_camera) from `framing.direction`, or seen
 // through the file's own camera, and lit by the file's lights or by a default rig placed around the
 // camera.

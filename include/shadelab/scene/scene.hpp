@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "shadelab/image/image.hpp"
 #include "shadelab/scene/camera.hpp"
 #include "shadelab/scene/light.hpp"
 #include "shadelab/scene/material.hpp"
@@ -30,6 +31,7 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Mesh> meshes;
   std::vector<Object> objects;
+  std::vector<Image> images;  // images embedded in model files; materials name them "embedded:N"
   std::vector<std::string> warnings;  // things a user should know that did not stop loading
 
   std::size_t triangle_count() const;
