@@ -17,6 +17,7 @@
 #include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/render/render.hpp"
 #include "shadelab/scene/load.hpp"
+#include "shadelab/shading/surface.hpp"
 #include "shadelab/tools/sheet.hpp"
 
 namespace shadelab::cli {
@@ -185,6 +186,7 @@ int render_command(const RenderOptions& options) {
   apply_overrides(options.settings, settings);
   check_output_alpha(settings, options.output);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
+  for (const std::string& w : texture_warnings(scene, settings)) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
   std::string extra;
   bool stopped = false, over_time = false;
   if (settings.backend == Backend::path) {

@@ -75,15 +75,18 @@ SplitColour shade_split(const ShadingContext& context, Vec3 position, Vec3 norma
                      shade_side(context, position, normal, rest, visibility)};
 }
 
-std::vector<std::string> texture_warnings(const Scene& scene, const RenderSettings& settings,
-                                          const TextureSet& textures) {
-  std::vector<std::string> out = textures.warnings;
+namespace {
+
+// The warnings that follow from the scene alone: which materials have maps that the shading model
+// ignores, and which are used on meshes without uvs. `perturbs(m)` and `any(m)` say what material m has.
+template <class Perturbs, class Any>
+void scene_texture_warnings(const Scene& scene, const RenderSettings& settings, Perturbs perturbs, Any any,
+                            std::vector<std::string>& out) {
   const bool per_pixel_normal = settings.shading == ShadingModel::phong || settings.backend == Backend::path;
   std::set<std::uint32_t> ignored_maps, without_uvs;
   for (const Object& object : scene.objects) {
-    const MaterialTextures& t = textures.of(object.material);
-    if (t.perturbs_normal() && !per_pixel_normal) ignored_maps.insert(object.material);
-    if (t.any() && object.mesh < scene.meshes.size() && scene.meshes[object.mesh].uvs.empty())
+    if (perturbs(object.material) && !per_pixel_normal) ignored_maps.insert(object.material);
+    if (any(object.material) && object.mesh < scene.meshes.size() && scene.meshes[object.mesh].uvs.empty())
       without_uvs.insert(object.material);
   }
   for (std::uint32_t m : ignored_maps)
@@ -92,6 +95,32 @@ std::vector<std::string> texture_warnings(const Scene& scene, const RenderSettin
   for (std::uint32_t m : without_uvs)
     out.push_back("material \"" + scene.materials[m].name +
                   "\" has texture maps but a mesh using it has no uvs: its maps are read at uv (0, 0)");
+}
+
+}  // namespace
+
+std::vector<std::string> texture_warnings(const Scene& scene, const RenderSettings& settings,
+                                          const TextureSet& textures) {
+  std::vector<std::string> out = textures.warnings;
+  scene_texture_warnings(
+      scene, settings, [&](std::uint32_t m) { return textures.of(m).perturbs_normal(); },
+      [&](std::uint32_t m) { return textures.of(m).any(); }, out);
+  return out;
+}
+
+std::vector<std::string> texture_warnings(const Scene& scene, const RenderSettings& settings) {
+  std::vector<std::string> out;
+  auto perturbs = [&](std::uint32_t m) {
+    if (m >= scene.materials.size()) return false;
+    const Material& mat = scene.materials[m];
+    return !mat.front.bump_map.empty() || !mat.front.normal_map.empty() || !mat.back.bump_map.empty() ||
+           !mat.back.normal_map.empty();
+  };
+  auto any = [&](std::uint32_t m) {
+    return m < scene.materials.size() && (perturbs(m) || !scene.materials[m].front.diffuse_map.empty() ||
+                                          !scene.materials[m].back.diffuse_map.empty());
+  };
+  scene_texture_warnings(scene, settings, perturbs, any, out);
   return out;
 }
 

@@ -198,6 +198,21 @@ TEST(Cli, AStoppedPathTraceLeavesAValidImage) {
   EXPECT_GT(sum, 0.0) << "the image has the light gathered so far";
 }
 
+TEST(Cli, WarnsWhenTheShadingModelIgnoresABumpMap) {
+  const fs::path dir = shadelab::test::output_dir();
+  shadelab::write_image((dir / "height.png").string(), shadelab::Image(8, 8, shadelab::Vec3(0.5f)));
+  write_text(dir / "bumpy.json", R"({"materials": {"b": {"bump_map": "height.png"}},
+      "lights": [{"type": "point", "position": [0, 3, 0], "power": 300}],
+      "objects": [{"primitive": "plane", "material": "b"}]})");
+  const std::string base = "render " + quote((dir / "bumpy.json").string()) + " --width 16 --height 16 -o ";
+  const auto gouraud = run_shadelab(base + quote((dir / "g.png").string()) + " --shading gouraud");
+  EXPECT_EQ(gouraud.exit_code, 0) << gouraud.output;
+  EXPECT_NE(gouraud.output.find("warning: material \"b\": bump and normal maps act under phong shading only"),
+            std::string::npos) << gouraud.output;
+  const auto phong = run_shadelab(base + quote((dir / "p.png").string()) + " --shading phong");
+  EXPECT_EQ(phong.output.find("warning"), std::string::npos) << phong.output;
+}
+
 TEST(Cli, SheetRendersAGrid) {
   const fs::path out = shadelab::test::output_dir() / "sheet.png";
   const auto r = run_shadelab("sheet spheres --cell-width 40 --cell-height 30 -o " + quote(out.string()));

@@ -106,5 +106,7 @@ inline bool needs_texturing(const MaterialTextures& textures, const Mesh& mesh) 
 // under flat or Gouraud shading (which ignore them), maps on meshes without uvs.
 std::vector<std::string> texture_warnings(const Scene& scene, const RenderSettings& settings,
                                           const TextureSet& textures);
+// The same, from the scene's material maps alone, before any texture is decoded (the CLI's warnings).
+std::vector<std::string> texture_warnings(const Scene& scene, const RenderSettings& settings);
 
 }  // namespace shadelab
