@@ -73,6 +73,9 @@ void validate_settings(const RenderSettings& s) {
   if (!is_finite(s.ambient) || !is_finite(s.background) || !std::isfinite(s.exposure))
     fail("ambient, background and exposure must be finite numbers");
   if (s.threads < 0 || s.threads > 1024) fail("threads must be between 0 (all cores) and 1024");
+  if (s.samples_per_pixel < 1 || s.max_depth < 1)
+    fail(fmt::format("the path tracer needs at least 1 sample per pixel and a depth of 1; got spp {}, max_depth {}",
+                     s.samples_per_pixel, s.max_depth));
   if (supersampling_grid(s.samples) == 0)
     fail(fmt::format("samples {} is not a perfect square; expected 1, 4, 9, 16, ... up to {}", s.samples, kMaxSamples));
   const long long side = grid_side(s), big_w = side * s.width, big_h = side * s.height;
