@@ -18,6 +18,8 @@
 #include "shadelab/render/render.hpp"
 #include "shadelab/scene/load.hpp"
 #include "shadelab/shading/surface.hpp"
+#include "shadelab/core/parallel.hpp"
+#include "shadelab/tools/bench.hpp"
 #include "shadelab/tools/sheet.hpp"
 
 namespace shadelab::cli {
@@ -225,6 +227,19 @@ int sheet_command(const SheetOptions& options) {
   write_image(options.output, sheet, EncodeSettings{settings.exposure, settings.output});
   std::printf("shadelab: wrote %s (%zu x %zu renders of %s)\n", absolute(options.output).c_str(),
               layout.lighting.size(), layout.shading.size(), options.scene.c_str());
+  return 0;
+}
+
+int bench_command(const BenchOptions& options) {
+  std::printf("%-58s %10s %10s %10s %10s\n", "frame", "triangles", "median ms", "min ms", "max ms");
+  for (BenchCase& c : standard_bench_cases(options.quick)) {
+    c.settings.threads = options.threads;
+    const BenchResult r = run_bench_case(c, options.repetitions);
+    std::printf("%-58s %10zu %10.1f %10.1f %10.1f\n", r.name.c_str(), r.triangles, r.median_ms, r.min_ms, r.max_ms);
+    std::fflush(stdout);
+  }
+  std::printf("(%d repetitions after a warm-up frame, %d threads)\n", options.repetitions,
+              resolve_threads(options.threads));
   return 0;
 }
 

@@ -74,6 +74,13 @@ int sheet_command(const SheetOptions& options);
 
 int scenes_command();
 
+struct BenchOptions {
+  int repetitions = 5;
+  bool quick = false;  // a small torus instead of the million-triangle one
+  int threads = 0;
+};
+int bench_command(const BenchOptions& options);
+
 // `shadelab info FILE`: what a model file holds (counts, world bounds, per-mesh lines, warnings).
 int info_command(const std::string& path);
 

@@ -128,13 +128,20 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("scenes", "list the built-in scenes");
 
+  shadelab::cli::BenchOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "time whole frames: the built-in scenes and the 1080p torus");
+  bench_cmd->add_option("--repetitions", bench.repetitions, "frames timed per case (the median is reported)")
+      ->check(CLI::Range(1, 1000));
+  bench_cmd->add_flag("--quick", bench.quick, "a 4k-triangle torus instead of the million-triangle one");
+  bench_cmd->add_option("--threads", bench.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+
   std::string info_file;
   CLI::App* info_cmd = app.add_subcommand("info", "print what a model file holds: meshes, triangles, materials, bounds, warnings");
   info_cmd->add_option("file", info_file, "a model file: .obj, .gltf, .glb, .stl or .ply")->required();
 
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
-    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, scenes or info (see shadelab --help)\n",
+    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, scenes, info or bench (see shadelab --help)\n",
                  argv[1]);
     return 2;
   }
@@ -155,6 +162,7 @@ int main(int argc, char** argv) {
   using namespace shadelab::cli;
   if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
+  if (bench_cmd->parsed()) return guarded("bench", [&] { return bench_command(bench); });
   if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file); });
   return guarded("scenes", [] { return scenes_command(); });
 }
