@@ -1,6 +1,11 @@
 #include "shadelab/raster/target.hpp"
 
+#include <cstdint>
 #include <string>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "shadelab/core/error.hpp"
 
@@ -19,16 +24,39 @@ int checked_width(int width, int height) {
 
 }  // namespace
 
-RenderTarget::RenderTarget(int width, int height, Vec3 background)
-    : colour(checked_width(width, height), height, background),
-      depth(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 1.0f) {}
+void advise_huge_pages(const void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21;
+  if (bytes < 2 * kHugePage) return;
+  // Only whole huge pages inside the buffer: madvise wants an aligned start, and the rest is not ours.
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHugePage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice: failure is harmless
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+RenderTarget::RenderTarget(int width, int height, Vec3 background) {
+  colour.width = checked_width(width, height);
+  colour.height = height;
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  reserve_large(colour.pixels, n);
+  colour.pixels.assign(n, background);
+  reserve_large(depth, n);
+  depth.assign(n, 1.0f);
+}
 
 RenderTarget RenderTarget::depth_only(int width, int height) {
   RenderTarget target(1, 1);
   target.colour = Image();
   target.colour.width = checked_width(width, height);
   target.colour.height = height;
-  target.depth.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 1.0f);
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  target.depth = std::vector<float>();
+  reserve_large(target.depth, n);
+  target.depth.assign(n, 1.0f);
   return target;
 }
 

@@ -31,6 +31,7 @@ TileGrid make_tile_grid(int width, int height);
 struct TileBins {
   std::vector<std::uint32_t> offsets;    // tile_count + 1
   std::vector<std::uint32_t> triangles;  // indices into the chunk's setups
+  std::vector<std::uint32_t> cursor;     // the counting sort's scratch, kept for reuse
 
   std::span<const std::uint32_t> triangles_in(std::size_t tile) const {
     if (offsets.empty()) return {};
@@ -40,5 +41,7 @@ struct TileBins {
 
 // Bins each triangle (given by its pixel bounds, in submission order) to every tile its bounds touch.
 TileBins bin_triangles(std::span<const PixelRect> bounds, const TileGrid& grid);
+// The same into `bins`, reusing its memory (a draw bins every batch into the same chunks).
+void bin_triangles(std::span<const PixelRect> bounds, const TileGrid& grid, TileBins& bins);
 
 }  // namespace shadelab

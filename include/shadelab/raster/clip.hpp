@@ -60,9 +60,13 @@ struct TriangleOutcodes {
   std::uint32_t planes_to_clip() const { return any & kClippingBits; }
 };
 
-inline TriangleOutcodes classify(const std::array<Vec4, 3>& p) {
-  const std::uint32_t a = outcode(p[0]), b = outcode(p[1]), c = outcode(p[2]);
+// The triangle's codes from its vertices' codes (the vertex stage computes those once per vertex).
+inline TriangleOutcodes combine_outcodes(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
   return TriangleOutcodes{a & b & c, a | b | c};
+}
+
+inline TriangleOutcodes classify(const std::array<Vec4, 3>& p) {
+  return combine_outcodes(outcode(p[0]), outcode(p[1]), outcode(p[2]));
 }
 
 // A convex polygon: each clipping plane adds at most one vertex (rounding may bend that rule; a vertex

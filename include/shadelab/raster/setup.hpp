@@ -98,34 +98,41 @@ namespace detail {
 inline std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 inline std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
 
+// Rounds to the nearest 1/256 pixel, ties to even, as std::nearbyint does in the default rounding mode —
+// but inline: clamped first (the limit is an integer, so clamping commutes with rounding), then rounded
+// by adding and subtracting 1.5·2^52, which leaves no fraction bits in the sum.
 inline std::int64_t snap(double v) {
-  const double scaled = std::nearbyint(v * static_cast<double>(kSubpixelScale));
   const double limit = static_cast<double>(kMaxSnapped);
-  return static_cast<std::int64_t>(scaled < -limit ? -limit : (scaled > limit ? limit : scaled));
+  double scaled = v * static_cast<double>(kSubpixelScale);
+  scaled = scaled < -limit ? -limit : (scaled > limit ? limit : scaled);
+  constexpr double kRound = 6755399441055744.0;  // 1.5·2^52
+  return static_cast<std::int64_t>((scaled + kRound) - kRound);
 }
 
 // The plane through (x_i, y_i, f_i), evaluated at pixel centres: f = f0 + a(x − x0) + b(y − y0) with
 // a = (Δf1·Δy2 − Δf2·Δy1)/A, b = (Δf2·Δx1 − Δf1·Δx2)/A, A = Δx1·Δy2 − Δx2·Δy1.
-inline PlaneEquation plane_through(const std::array<double, 3>& x, const std::array<double, 3>& y, double area,
+// `inv_area` is 1/A, shared by every plane of the triangle (one division, not two per plane).
+inline PlaneEquation plane_through(const std::array<double, 3>& x, const std::array<double, 3>& y, double inv_area,
                                    double f0, double f1, double f2) {
   const double df1 = f1 - f0, df2 = f2 - f0;
-  const double a = (df1 * (y[2] - y[0]) - df2 * (y[1] - y[0])) / area;
-  const double b = (df2 * (x[1] - x[0]) - df1 * (x[2] - x[0])) / area;
+  const double a = (df1 * (y[2] - y[0]) - df2 * (y[1] - y[0])) * inv_area;
+  const double b = (df2 * (x[1] - x[0]) - df1 * (x[2] - x[0])) * inv_area;
   const double c = f0 + a * (0.5 - x[0]) + b * (0.5 - y[0]);
   return PlaneEquation{static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
 }
 
 }  // namespace detail
 
-// Snaps a (clipped) triangle to fixed point and computes its edge functions and planes. Returns nothing
+// Snaps a (clipped) triangle to fixed point and computes its edge functions and planes into `setup`
+// (written in place: the caller's storage, no copy of the record). Returns false, `setup` half written,
 // for a triangle that covers no pixel centre's neighbourhood: zero snapped area, a snapped winding that
 // contradicts the triangle's facing (a sliver flipped by snapping), or bounds outside the viewport.
 template <RasterShader S>
-std::optional<TriangleSetup<S>> setup_triangle(const Viewport& viewport, std::array<WindowVertex, 3> window,
-                                               std::array<const ClipVertex<S::varying_count>*, 3> clip,
-                                               const TriangleConstants<S>& constants) {
+bool setup_triangle(const Viewport& viewport, std::array<WindowVertex, 3> window,
+                    std::array<const ClipVertex<S::varying_count>*, 3> clip, const TriangleConstants<S>& constants,
+                    TriangleSetup<S>& setup) {
   for (const WindowVertex& v : window)
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return std::nullopt;
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
 
   // Snap, then orient: with y down a front face (counter-clockwise in NDC) has negative area; swapping
   // two vertices makes every triangle's inside the positive side of its three edges.
@@ -135,7 +142,7 @@ std::optional<TriangleSetup<S>> setup_triangle(const Viewport& viewport, std::ar
     sy[i] = detail::snap(window[i].y);
   }
   std::int64_t area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
-  if (area == 0 || (area < 0) != constants.front_facing) return std::nullopt;
+  if (area == 0 || (area < 0) != constants.front_facing) return false;
   if (area < 0) {
     std::swap(sx[1], sx[2]);
     std::swap(sy[1], sy[2]);
@@ -148,14 +155,13 @@ std::optional<TriangleSetup<S>> setup_triangle(const Viewport& viewport, std::ar
   const std::int64_t half = kSubpixelScale / 2;
   const auto [min_x, max_x] = std::minmax({sx[0], sx[1], sx[2]});
   const auto [min_y, max_y] = std::minmax({sy[0], sy[1], sy[2]});
-  TriangleSetup<S> setup;
   setup.bounds = intersect(
       PixelRect{static_cast<int>(std::max<std::int64_t>(detail::ceil_div(min_x - half, kSubpixelScale), -1)),
                 static_cast<int>(std::max<std::int64_t>(detail::ceil_div(min_y - half, kSubpixelScale), -1)),
                 static_cast<int>(std::min<std::int64_t>(detail::floor_div(max_x - half, kSubpixelScale), viewport.width)),
                 static_cast<int>(std::min<std::int64_t>(detail::floor_div(max_y - half, kSubpixelScale), viewport.height))},
       PixelRect{0, 0, viewport.width - 1, viewport.height - 1});
-  if (setup.bounds.empty()) return std::nullopt;
+  if (setup.bounds.empty()) return false;
 
   // Edge k runs from vertex k+1 to vertex k+2: E(P) = Δx·(P_y − Y_a) − Δy·(P_x − X_a), positive inside.
   // Top-left rule (y down, inside on the right of the edge's direction): a left edge goes up (Δy < 0), a
@@ -185,18 +191,19 @@ std::optional<TriangleSetup<S>> setup_triangle(const Viewport& viewport, std::ar
     y = {sy[0] / scale, sy[1] / scale, sy[2] / scale};
     area_pixels = snapped_area;
   }
-  setup.z = detail::plane_through(x, y, area_pixels, window[0].z, window[1].z, window[2].z);
-  setup.inv_w = detail::plane_through(x, y, area_pixels, window[0].inv_w, window[1].inv_w, window[2].inv_w);
+  const double inv_area = 1.0 / area_pixels;
+  setup.z = detail::plane_through(x, y, inv_area, window[0].z, window[1].z, window[2].z);
+  setup.inv_w = detail::plane_through(x, y, inv_area, window[0].inv_w, window[1].inv_w, window[2].inv_w);
   for (int i = 0; i < ShaderTraits<S>::smooth; ++i) {
     setup.varyings_over_w[static_cast<std::size_t>(i)] =
-        detail::plane_through(x, y, area_pixels, clip[0]->varyings[i] * window[0].inv_w,
+        detail::plane_through(x, y, inv_area, clip[0]->varyings[i] * window[0].inv_w,
                               clip[1]->varyings[i] * window[1].inv_w, clip[2]->varyings[i] * window[2].inv_w);
   }
   setup.flat_varyings = constants.flat_varyings;
   setup.front_facing = constants.front_facing;
   setup.primitive_id = constants.primitive_id;
   setup.primitive = constants.primitive;
-  return setup;
+  return true;
 }
 
 }  // namespace shadelab

@@ -61,6 +61,20 @@ struct DrawOptions {
   std::uint32_t first_primitive_id = 0;  // added to each triangle's index for FragmentContext::primitive_id
 };
 
+// Asks the kernel to back [data, data + bytes) with huge pages where it can (Linux transparent huge
+// pages; nothing elsewhere). Large fresh buffers — a 1080p colour image is 25 MB — otherwise take one
+// page fault per 4 KiB on first touch, which cost more than writing them.
+void advise_huge_pages(const void* data, std::size_t bytes);
+
+// Makes room for n elements without touching them, on huge pages where the buffer is large; the
+// elements written next (assign, resize, push_back) then fault in 2 MiB at a time.
+template <class T>
+void reserve_large(std::vector<T>& v, std::size_t n) {
+  if (n <= v.capacity()) return;
+  v.reserve(n);
+  advise_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
+
 // An inclusive rectangle of pixels; empty when min > max.
 struct PixelRect {
   int min_x = 0, min_y = 0, max_x = -1, max_y = -1;

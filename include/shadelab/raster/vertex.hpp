@@ -28,14 +28,19 @@ template <RasterShader S>
 struct ShadedVertices {
   std::vector<Vec4> clip_positions;
   std::vector<Varyings<S::varying_count>> varyings;
+  std::vector<std::uint32_t> outcodes;  // per vertex, so each triangle only combines three (clip.hpp)
 };
 
 template <RasterShader S>
 ShadedVertices<S> vertex_stage(const S& shader, const MeshView& mesh, int threads) {
   ShadedVertices<S> out;
   const std::size_t n = mesh.vertex_count();
+  reserve_large(out.clip_positions, n);
+  reserve_large(out.varyings, n);
+  reserve_large(out.outcodes, n);
   out.clip_positions.resize(n);
   out.varyings.resize(n);
+  out.outcodes.resize(n);
   parallel_for(chunk_count(n, kVertexChunk), threads, [&](std::size_t c) {
     const std::size_t end = std::min(n, (c + 1) * kVertexChunk);
     for (std::size_t v = c * kVertexChunk; v < end; ++v) {
@@ -47,6 +52,7 @@ ShadedVertices<S> vertex_stage(const S& shader, const MeshView& mesh, int thread
       if (!mesh.tangents.empty()) in.tangent = mesh.tangents[v];
       in.index = static_cast<std::uint32_t>(v);
       out.clip_positions[v] = shader.vertex(in, out.varyings[v]);
+      out.outcodes[v] = outcode(out.clip_positions[v]);
     }
   });
   return out;
@@ -57,6 +63,7 @@ template <RasterShader S>
 struct AssembledTriangle {
   std::array<ClipVertex<S::varying_count>, 3> vertices;
   std::array<Vec4, 3> clip_positions;
+  TriangleOutcodes outcodes;
   double orientation = 0.0;  // > 0 front (counter-clockwise on screen), < 0 back, 0 edge-on or degenerate
   std::uint32_t primitive_id = 0;
 
@@ -82,6 +89,8 @@ AssembledTriangle<S> assemble_triangle(const ShadedVertices<S>& shaded, const Me
     tri.vertices[k] = ClipVertex<S::varying_count>{shaded.clip_positions[v], shaded.varyings[v]};
     tri.clip_positions[k] = shaded.clip_positions[v];
   }
+  tri.outcodes = combine_outcodes(shaded.outcodes[mesh.indices[3 * t]], shaded.outcodes[mesh.indices[3 * t + 1]],
+                                  shaded.outcodes[mesh.indices[3 * t + 2]]);
   tri.orientation = clip_space_orientation(tri.clip_positions);
   tri.primitive_id = first_primitive_id + static_cast<std::uint32_t>(t);
   return tri;
