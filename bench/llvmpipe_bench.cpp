@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "shadelab/render/render.hpp"
-#include "shadelab/scene/primitives.hpp"
+#include "shadelab/tools/bench.hpp"
 
 namespace {
 
@@ -23,20 +23,7 @@ using namespace shadelab;
 constexpr int kWidth = 1920, kHeight = 1080;
 
 Scene torus_frame(int segments_u, int segments_v) {
-  Scene scene;
-  scene.meshes.push_back(make_torus(1.0f, 0.4f, segments_u, segments_v));
-  Material m;
-  m.front.diffuse = Vec3(0.8f, 0.6f, 0.3f);
-  m.front.specular = Vec3(0.5f);
-  m.front.shininess = 32.0f;
-  m.back = m.front;
-  scene.materials.push_back(m);
-  scene.objects.push_back(Object{0, 0, Mat4(1.0f)});
-  GlLight light;
-  light.position = Vec4(2.0f, 4.0f, 3.0f, 1.0f);
-  light.diffuse = light.specular = Vec3(1.0f);
-  scene.lights.push_back(Light{light});
-  scene.camera.eye = Vec3(0.0f, 2.0f, 3.2f);
+  Scene scene = benchmark_torus_scene(segments_u, segments_v);
   scene.settings.width = kWidth;
   scene.settings.height = kHeight;
   scene.settings.lighting = LightingModel::gl;

@@ -8,10 +8,7 @@
 #include "shadelab/scene/primitives.hpp"
 
 namespace shadelab {
-namespace {
-
-// The benchmark torus of SCENE_FORMAT.md under one OpenGL light, as bench/llvmpipe_bench.cpp draws it.
-Scene benchmark_torus(int segments_u, int segments_v) {
+Scene benchmark_torus_scene(int segments_u, int segments_v) {
   Scene scene;
   scene.name = "torus";
   scene.meshes.push_back(make_torus(1.0f, 0.4f, segments_u, segments_v));
@@ -30,8 +27,6 @@ Scene benchmark_torus(int segments_u, int segments_v) {
   return scene;
 }
 
-}  // namespace
-
 std::vector<BenchCase> standard_bench_cases(bool quick) {
   std::vector<BenchCase> cases;
   for (const std::string& name : builtin_scene_names()) {
@@ -47,7 +42,7 @@ std::vector<BenchCase> standard_bench_cases(bool quick) {
   for (ShadingModel shading : {ShadingModel::gouraud, ShadingModel::phong}) {
     BenchCase c{"torus " + std::to_string(u * u / 2 * 2 / 1000) + "k tris, 1920x1080, gl + " +
                     std::string(to_string(shading)) + ", raster",
-                benchmark_torus(u, u / 2), {}};
+                benchmark_torus_scene(u, u / 2), {}};
     c.settings.width = 1920;
     c.settings.height = 1080;
     c.settings.lighting = LightingModel::gl;

@@ -12,6 +12,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using shadelab::test::expect_clean_failure;
 using shadelab::test::quote;
 using shadelab::test::run_shadelab;
 
@@ -23,19 +24,6 @@ std::string read_bytes(const fs::path& p) {
 }
 
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
-int line_count(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n + (!s.empty() && s.back() != '\n');
-}
-
-// A failure: exit code 2, exactly one line of output, and that line mentions `needle`.
-void expect_clean_failure(const shadelab::test::CommandResult& r, const std::string& needle) {
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(line_count(r.output), 1) << r.output;
-  EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.output;
-}
 
 TEST(Cli, HelpAndVersion) {
   const auto help = run_shadelab("--help");

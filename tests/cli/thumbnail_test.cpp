@@ -19,20 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using shadelab::Image;
+using shadelab::test::expect_clean_failure;
 using shadelab::test::quote;
 using shadelab::test::run_shadelab;
-
-int line_count(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n + (!s.empty() && s.back() != '\n');
-}
-
-void expect_clean_failure(const shadelab::test::CommandResult& r, const std::string& needle) {
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(line_count(r.output), 1) << r.output;
-  EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.output;
-}
 
 // A box 4 wide (x), 1 tall (y) and 2 deep (z), centred on the origin.
 fs::path write_box_obj(const fs::path& dir) {

@@ -43,6 +43,15 @@ CommandResult run_shadelab(const std::string& arguments) {
   return result;
 }
 
+void expect_clean_failure(const CommandResult& r, const std::string& needle) {
+  int lines = 0;
+  for (char c : r.output) lines += c == '\n';
+  lines += !r.output.empty() && r.output.back() != '\n';
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lines, 1) << r.output;
+  EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.output;
+}
+
 ::testing::AssertionResult matches_golden(const Image& linear_actual, const std::string& golden_name,
                                           GoldenTolerance tolerance) {
   const fs::path golden = data_path("golden/" + golden_name + ".png");

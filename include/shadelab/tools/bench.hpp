@@ -25,6 +25,10 @@ struct BenchResult {
   double median_ms = 0.0, min_ms = 0.0, max_ms = 0.0;
 };
 
+// The benchmark torus of SCENE_FORMAT.md (radii 1 and 0.4) under one OpenGL light, framed by its
+// camera; 1024 x 512 segments give 1,048,576 triangles. bench/ and `shadelab bench` draw this frame.
+Scene benchmark_torus_scene(int segments_u, int segments_v);
+
 // The standard set: the built-in scenes at 800x600 in each back end, and the 1080p benchmark torus
 // (1024 x 512 segments, 1,048,576 triangles; 64 x 32 with `quick`).
 std::vector<BenchCase> standard_bench_cases(bool quick);
