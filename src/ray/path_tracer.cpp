@@ -139,15 +139,8 @@ struct PathTracer {
     const bool back_side = settings.two_sided && glm::dot(world.geometric_normals[t], direction) > 0.0f;
     const Material& m = scene.materials[mi];
     const MaterialTextures& maps = textures.of(mi);
-    SurfaceAttributes a;
-    a.uv = world.uv_at(t, b);
+    SurfaceAttributes a = surface_attributes(world, t, b);
     if (primary) a.footprint = hit_footprint(differentials, world, t, p);
-    const UvFrame frame = uv_frame(world.positions[world.vertex(t, 0)], world.positions[world.vertex(t, 1)],
-                                   world.positions[world.vertex(t, 2)], world.uv(t, 0), world.uv(t, 1), world.uv(t, 2));
-    a.dp_du = frame.dp_du;
-    a.dp_dv = frame.dp_dv;
-    a.tangent = world.tangent_at(t, b);
-    a.colour = world.color_at(t, b);
     const TexturedSide side = back_side ? apply_textures(m.back, maps.back, a, n) : apply_textures(m.front, maps.front, a, n);
     out = make_brdf(side.colours);
     out.emission = untextured.emission;

@@ -342,15 +342,8 @@ struct RayCaster {
     ShadingContext shadowed;
     switch (settings.shading) {
       case ShadingModel::phong: {
-        SurfaceAttributes a;
-        a.uv = uv;
+        SurfaceAttributes a = surface_attributes(world, t, b);
         a.footprint = footprint;
-        const UvFrame frame = uv_frame(world.positions[world.vertex(t, 0)], world.positions[world.vertex(t, 1)],
-                                       world.positions[world.vertex(t, 2)], world.uv(t, 0), world.uv(t, 1), world.uv(t, 2));
-        a.dp_du = frame.dp_du;
-        a.dp_dv = frame.dp_dv;
-        a.tangent = world.tangent_at(t, b);
-        a.colour = world.color_at(t, b);
         const SurfacePoint point{p, world.normal_at(t, b), front};
         const TexturedSide side = resolve_surface(context, point, material_of(t), maps, a);
         const ShadingContext& c = shadow_context(t, p, front, &side.normal, scratch, shadowed);

@@ -128,4 +128,16 @@ float hit_magnitude(const WorldGeometry& world, std::size_t t, Vec3 p) {
   return glm::max(m, 1e-3f * world.scale);
 }
 
+SurfaceAttributes surface_attributes(const WorldGeometry& world, std::size_t t, Vec3 b) {
+  SurfaceAttributes a;
+  a.uv = world.uv_at(t, b);
+  const UvFrame frame = uv_frame(world.positions[world.vertex(t, 0)], world.positions[world.vertex(t, 1)],
+                                 world.positions[world.vertex(t, 2)], world.uv(t, 0), world.uv(t, 1), world.uv(t, 2));
+  a.dp_du = frame.dp_du;
+  a.dp_dv = frame.dp_dv;
+  a.tangent = world.tangent_at(t, b);
+  a.colour = world.color_at(t, b);
+  return a;
+}
+
 }  // namespace shadelab

@@ -10,6 +10,7 @@
 
 #include "shadelab/ray/bvh.hpp"
 #include "shadelab/scene/scene.hpp"
+#include "shadelab/shading/surface.hpp"
 
 namespace shadelab {
 
@@ -56,6 +57,10 @@ struct WorldGeometry {
   // The triangle's area, ½|e1 × e2|.
   float area(std::size_t t) const;
 };
+
+// What the texture lookups need at barycentrics b of triangle t: uv, the uv frame ∂P/∂u, ∂P/∂v, the
+// tangent and the vertex colour (the footprint is the caller's: it depends on the ray).
+SurfaceAttributes surface_attributes(const WorldGeometry& world, std::size_t t, Vec3 b);
 
 // Transforms every object to world space and builds the BVH (on `threads` threads, 0 = all).
 WorldGeometry build_world_geometry(const Scene& scene, int threads = 0);
