@@ -75,7 +75,9 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Sh
 
 Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
                     const ShadowMapOptions& shadow_options) {
-  RenderTarget target(settings.width, settings.height, settings.background);
+  // Depth is cleared tile by tile as triangles reach it (target.hpp): nothing reads it after the draws
+  // but the coverage below, so the tiles no triangle touched are cleared only for that.
+  RenderTarget target = RenderTarget::with_deferred_depth_clear(settings.width, settings.height, settings.background);
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   const Mat4 view_projection = scene.camera.projection(aspect) * scene.camera.view();
   const std::vector<ShadingLight> lights = prepare_lights(scene.lights);
@@ -125,6 +127,7 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Te
   }
   // Coverage for a transparent picture: drawn where a fragment passed the depth test (cleared to 1, GL_LESS).
   if (settings.transparent) {
+    target.finish_depth_clear(settings.threads);
     target.colour.alpha.resize(target.depth.size());
     for (std::size_t i = 0; i < target.depth.size(); ++i) target.colour.alpha[i] = target.depth[i] < 1.0f ? 1.0f : 0.0f;
   }

@@ -8,6 +8,8 @@
 #endif
 
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/parallel.hpp"
+#include "shadelab/raster/bin.hpp"
 
 namespace shadelab {
 
@@ -63,6 +65,41 @@ RenderTarget RenderTarget::depth_only(int width, int height) {
 void RenderTarget::clear(Vec3 background) {
   std::fill(colour.pixels.begin(), colour.pixels.end(), background);
   std::fill(depth.begin(), depth.end(), 1.0f);
+  depth_pending_.clear();
+}
+
+RenderTarget RenderTarget::with_deferred_depth_clear(int width, int height, Vec3 background) {
+  RenderTarget target(1, 1);
+  target.colour = Image();
+  target.colour.width = checked_width(width, height);
+  target.colour.height = height;
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  reserve_large(target.colour.pixels, n);
+  target.colour.pixels.assign(n, background);
+  // The depth values are written by the tile clears; resize's zeroing is one memset, far cheaper
+  // than the element-wise fill it replaces, and leaves the pages faulted in for the tiles.
+  target.depth = std::vector<float>();
+  reserve_large(target.depth, n);
+  target.depth.resize(n);
+  target.depth_pending_.assign(make_tile_grid(width, height).tile_count(), 1);
+  return target;
+}
+
+void RenderTarget::clear_tile_depth(std::size_t tile, const PixelRect& rect) {
+  const std::size_t stride = static_cast<std::size_t>(width());
+  const std::size_t row_width = static_cast<std::size_t>(rect.max_x - rect.min_x + 1);
+  for (int y = rect.min_y; y <= rect.max_y; ++y) {
+    float* row = depth.data() + static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(rect.min_x);
+    std::fill(row, row + row_width, 1.0f);
+  }
+  depth_pending_[tile] = 0;
+}
+
+void RenderTarget::finish_depth_clear(int threads) {
+  if (depth_pending_.empty()) return;
+  const TileGrid grid = make_tile_grid(width(), height());
+  parallel_for(grid.tile_count(), threads, [&](std::size_t tile) { prepare_tile(tile, grid.tile_rect(tile)); });
+  depth_pending_.clear();
 }
 
 void validate_mesh_view(const MeshView& mesh) {

@@ -58,6 +58,10 @@ void draw(const S& shader, const MeshView& mesh, RenderTarget& target, const Dra
     });
     parallel_for(grid.tile_count(), options.threads, [&](std::size_t tile) {  // 7. tiles: depth test, fragments
       const PixelRect rect = grid.tile_rect(tile);
+      bool touched = false;  // a deferred depth clear (target.hpp) waits for a tile's first triangle
+      for (std::size_t c = 0; c < batch_chunks && !touched; ++c) touched = !chunks[c].bins.triangles_in(tile).empty();
+      if (!touched) return;
+      target.prepare_tile(tile, rect);
       for (std::size_t c = 0; c < batch_chunks; ++c)  // chunks in order, each tile list in order: submission order
         for (std::uint32_t s : chunks[c].bins.triangles_in(tile))
           rasterize_in_tile(shader, chunks[c].setups[s], rect, target, options.depth_test);

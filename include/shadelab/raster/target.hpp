@@ -17,6 +17,18 @@
 
 namespace shadelab {
 
+// An inclusive rectangle of pixels; empty when min > max.
+struct PixelRect {
+  int min_x = 0, min_y = 0, max_x = -1, max_y = -1;
+
+  bool empty() const { return min_x > max_x || min_y > max_y; }
+};
+
+inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  return PixelRect{std::max(a.min_x, b.min_x), std::max(a.min_y, b.min_y), std::min(a.max_x, b.max_x),
+                   std::min(a.max_y, b.max_y)};
+}
+
 // A colour image with a depth buffer: colour starts as the background, depth as 1 (the far plane).
 struct RenderTarget {
   Image colour;
@@ -30,6 +42,27 @@ struct RenderTarget {
   bool has_colour() const { return !colour.pixels.empty(); }
   // Clears colour to `background` and depth to 1.
   void clear(Vec3 background);
+
+  // A target whose depth buffer is cleared lazily, tile by tile (the tiles of make_tile_grid, bin.hpp):
+  // draw() clears a tile's depth just before the first triangle that touches it, on the thread that
+  // rasterizes the tile, so the depth test reads warm cache lines instead of an 8 MB (1080p) buffer a
+  // serial fill has already pushed out of cache — and tiles no triangle touches are never written.
+  // Until finish_depth_clear(), the depth of those tiles is unspecified: call it before reading depth.
+  static RenderTarget with_deferred_depth_clear(int width, int height, Vec3 background = Vec3(0.0f));
+  // Sets depth to 1 in the tiles still waiting for their clear (draw() calls this per tile it draws to;
+  // a no-op on a target cleared up front). Only the thread that owns tile `tile` may call it.
+  void prepare_tile(std::size_t tile, const PixelRect& rect) {
+    if (!depth_pending_.empty() && depth_pending_[tile]) clear_tile_depth(tile, rect);
+  }
+  // Clears every tile still pending, in parallel; afterwards depth reads as if cleared up front.
+  void finish_depth_clear(int threads = 0);
+
+ private:
+  void clear_tile_depth(std::size_t tile, const PixelRect& rect);
+
+  // One flag per tile, 1 while its depth awaits its clear; empty when depth was cleared up front.
+  // Bytes, not vector<bool>: tiles are cleared from different threads at once.
+  std::vector<std::uint8_t> depth_pending_;
 };
 
 // The vertex attributes and triangles of one draw. `normals`, `uvs`, `colors` and `tangents` are empty
@@ -73,18 +106,6 @@ void reserve_large(std::vector<T>& v, std::size_t n) {
   if (n <= v.capacity()) return;
   v.reserve(n);
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
-}
-
-// An inclusive rectangle of pixels; empty when min > max.
-struct PixelRect {
-  int min_x = 0, min_y = 0, max_x = -1, max_y = -1;
-
-  bool empty() const { return min_x > max_x || min_y > max_y; }
-};
-
-inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
-  return PixelRect{std::max(a.min_x, b.min_x), std::max(a.min_y, b.min_y), std::min(a.max_x, b.max_x),
-                   std::min(a.max_y, b.max_y)};
 }
 
 }  // namespace shadelab
