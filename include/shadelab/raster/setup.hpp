@@ -121,12 +121,44 @@ inline PlaneEquation plane_through(const std::array<double, 3>& x, const std::ar
   return PlaneEquation{static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
 }
 
+// A triangle whose bounds hold at most this many pixel centres has them tested during setup.
+inline constexpr std::int64_t kSmallTrianglePixels = 16;
+
+inline std::int64_t bounds_pixel_count(const PixelRect& r) {
+  return (static_cast<std::int64_t>(r.max_x) - r.min_x + 1) * (static_cast<std::int64_t>(r.max_y) - r.min_y + 1);
+}
+
+// Whether any pixel centre in (non-empty) `r` passes the three edge tests — the same integer evaluation
+// and sign test as rasterize_in_tile (tile.hpp), so it agrees with the per-pixel loop exactly.
+inline bool covers_any_centre(const std::array<EdgeFunction, 3>& edges, const PixelRect& r) {
+  const EdgeFunction& e0 = edges[0];
+  const EdgeFunction& e1 = edges[1];
+  const EdgeFunction& e2 = edges[2];
+  std::int64_t row0 = e0.c + r.min_x * e0.step_x + r.min_y * e0.step_y;
+  std::int64_t row1 = e1.c + r.min_x * e1.step_x + r.min_y * e1.step_y;
+  std::int64_t row2 = e2.c + r.min_x * e2.step_x + r.min_y * e2.step_y;
+  for (int y = r.min_y; y <= r.max_y; ++y) {
+    std::int64_t w0 = row0, w1 = row1, w2 = row2;
+    for (int x = r.min_x; x <= r.max_x; ++x) {
+      if ((w0 | w1 | w2) >= 0) return true;
+      w0 += e0.step_x;
+      w1 += e1.step_x;
+      w2 += e2.step_x;
+    }
+    row0 += e0.step_y;
+    row1 += e1.step_y;
+    row2 += e2.step_y;
+  }
+  return false;
+}
+
 }  // namespace detail
 
 // Snaps a (clipped) triangle to fixed point and computes its edge functions and planes into `setup`
 // (written in place: the caller's storage, no copy of the record). Returns false, `setup` half written,
 // for a triangle that covers no pixel centre's neighbourhood: zero snapped area, a snapped winding that
-// contradicts the triangle's facing (a sliver flipped by snapping), or bounds outside the viewport.
+// contradicts the triangle's facing (a sliver flipped by snapping), bounds outside the viewport, or — for
+// a small triangle, whose few centres are tested here — no pixel centre inside at all.
 template <RasterShader S>
 bool setup_triangle(const Viewport& viewport, std::array<WindowVertex, 3> window,
                     std::array<const ClipVertex<S::varying_count>*, 3> clip, const TriangleConstants<S>& constants,
@@ -155,26 +187,34 @@ bool setup_triangle(const Viewport& viewport, std::array<WindowVertex, 3> window
   const std::int64_t half = kSubpixelScale / 2;
   const auto [min_x, max_x] = std::minmax({sx[0], sx[1], sx[2]});
   const auto [min_y, max_y] = std::minmax({sy[0], sy[1], sy[2]});
-  setup.bounds = intersect(
+  const PixelRect bounds = intersect(
       PixelRect{static_cast<int>(std::max<std::int64_t>(detail::ceil_div(min_x - half, kSubpixelScale), -1)),
                 static_cast<int>(std::max<std::int64_t>(detail::ceil_div(min_y - half, kSubpixelScale), -1)),
                 static_cast<int>(std::min<std::int64_t>(detail::floor_div(max_x - half, kSubpixelScale), viewport.width)),
                 static_cast<int>(std::min<std::int64_t>(detail::floor_div(max_y - half, kSubpixelScale), viewport.height))},
       PixelRect{0, 0, viewport.width - 1, viewport.height - 1});
-  if (setup.bounds.empty()) return false;
+  if (bounds.empty()) return false;
 
   // Edge k runs from vertex k+1 to vertex k+2: E(P) = Δx·(P_y − Y_a) − Δy·(P_x − X_a), positive inside.
   // Top-left rule (y down, inside on the right of the edge's direction): a left edge goes up (Δy < 0), a
   // top edge is horizontal going right (Δy = 0, Δx > 0). Pixel centres exactly on other edges are out.
+  std::array<EdgeFunction, 3> edges;
   for (int k = 0; k < 3; ++k) {
     const int a = (k + 1) % 3, b = (k + 2) % 3;
     const std::int64_t dx = sx[b] - sx[a], dy = sy[b] - sy[a];
     const bool top_left = dy < 0 || (dy == 0 && dx > 0);
-    EdgeFunction& e = setup.edges[k];
+    EdgeFunction& e = edges[k];
     e.c = dx * (half - sy[a]) - dy * (half - sx[a]) - (top_left ? 0 : 1);
     e.step_x = -dy * kSubpixelScale;
     e.step_y = dx * kSubpixelScale;
   }
+
+  // A small triangle (most of a dense mesh's) often covers no pixel centre at all: test its few centres
+  // now, with exactly the arithmetic of the per-pixel loop, and drop it before any plane is computed.
+  if (detail::bounds_pixel_count(bounds) <= detail::kSmallTrianglePixels && !detail::covers_any_centre(edges, bounds))
+    return false;
+  setup.bounds = bounds;
+  setup.edges = edges;
 
   // Planes through the exact (unsnapped) window positions: snapping moves a vertex by up to 1/512 pixel,
   // which would shift every interpolated value (a world position by ~1e-4 of a pixel's footprint); the
