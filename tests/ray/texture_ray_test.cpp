@@ -82,26 +82,17 @@ TEST(TextureRay, RayDifferentialsGiveTheExactFootprintOfAPlane) {
 }
 
 TEST(TextureRay, TrilinearWithRayDifferentialsRemovesTheMoire) {
-  const auto dir = test::output_dir();
-  constexpr int kSize = 128, kSuper = 8;
-  Scene s = grazing_checker_scene(write_checker(dir, 64, 8), kSize);
-  s.settings.background = Vec3(1.0f, 0.0f, 0.0f);
-  const Image nearest = render_ray(s, s.settings, load_textures(s, {TextureFilter::nearest, {}}));
-  const Image trilinear = render_ray(s, s.settings, load_textures(s, {TextureFilter::trilinear, {}}));
-  RenderSettings big = s.settings;
-  big.width = big.height = kSize * kSuper;
-  const Image reference = box_down(render_ray(s, big, load_textures(s, {TextureFilter::bilinear, {}})), kSuper);
-  int top = 0;
-  while (top < kSize && reference.at(kSize / 2, top) == s.settings.background) ++top;
-  const int y0 = top + 1, y1 = top + kSize / 8;
-  const double e_nearest = mean_squared_difference(nearest, reference, y0, y1);
-  const double e_trilinear = mean_squared_difference(trilinear, reference, y0, y1);
-  const double h_nearest = laplacian_energy(nearest, y0, y1), h_trilinear = laplacian_energy(trilinear, y0, y1);
+  const MoireFigures f = measure_moire(
+      [](const Scene& s, const RenderSettings& settings, TextureFilter filter) {
+        return render_ray(s, settings, load_textures(s, {filter, {}}));
+      },
+      test::output_dir());
   std::printf("[ moire    ] ray rows %d-%d: mean squared error vs 8x8 supersampled: nearest %.4f trilinear %.4f "
               "(ratio %.3f); Laplacian energy nearest %.4f trilinear %.4f\n",
-              y0, y1, e_nearest, e_trilinear, e_trilinear / e_nearest, h_nearest, h_trilinear);
-  EXPECT_LT(e_trilinear, e_nearest / 3.0);
-  EXPECT_LT(h_trilinear, h_nearest / 3.0);
+              f.y0, f.y1, f.error_nearest, f.error_trilinear, f.error_trilinear / f.error_nearest, f.energy_nearest,
+              f.energy_trilinear);
+  EXPECT_LT(f.error_trilinear, f.error_nearest / 3.0);
+  EXPECT_LT(f.energy_trilinear, f.energy_nearest / 3.0);
 }
 
 TEST(TextureRay, VertexColoursModulateDiffuseInTheRayCasterAndThePathTracer) {

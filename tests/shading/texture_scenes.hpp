@@ -12,6 +12,7 @@
 #include "shadelab/image/io.hpp"
 #include "shadelab/scene/primitives.hpp"
 #include "shadelab/scene/scene.hpp"
+#include "shadelab/shading/texture.hpp"
 
 namespace shadelab::texture_test {
 
@@ -128,6 +129,41 @@ inline Image box_down(const Image& big, int factor) {
       small.at(x, y) = sum / static_cast<float>(factor * factor);
     }
   return small;
+}
+
+// The moiré measure of a back end: the grazing checkerboard rendered with nearest-texel and with
+// trilinear filtering, against an 8×8-supersampled bilinear reference, over the first rows of the far
+// (minified) floor. `render(scene, settings, filter)` is the back end. The images are written to `dir`.
+struct MoireFigures {
+  int y0 = 0, y1 = 0;
+  double error_nearest = 0, error_trilinear = 0;        // mean squared difference to the reference
+  double energy_nearest = 0, energy_trilinear = 0, energy_reference = 0;  // Laplacian (high-frequency) energy
+};
+
+template <class Render>
+MoireFigures measure_moire(Render render, const std::filesystem::path& dir) {
+  constexpr int kSize = 128, kSuper = 8;
+  Scene s = grazing_checker_scene(write_checker(dir, 64, 8), kSize);
+  s.settings.background = Vec3(1.0f, 0.0f, 0.0f);
+  const Image nearest = render(s, s.settings, TextureFilter::nearest);
+  const Image trilinear = render(s, s.settings, TextureFilter::trilinear);
+  RenderSettings big = s.settings;
+  big.width = big.height = kSize * kSuper;
+  const Image reference = box_down(render(s, big, TextureFilter::bilinear), kSuper);
+  int top = 0;
+  while (top < kSize && reference.at(kSize / 2, top) == s.settings.background) ++top;
+  MoireFigures f;
+  f.y0 = top + 1;
+  f.y1 = top + kSize / 8;
+  f.error_nearest = mean_squared_difference(nearest, reference, f.y0, f.y1);
+  f.error_trilinear = mean_squared_difference(trilinear, reference, f.y0, f.y1);
+  f.energy_nearest = laplacian_energy(nearest, f.y0, f.y1);
+  f.energy_trilinear = laplacian_energy(trilinear, f.y0, f.y1);
+  f.energy_reference = laplacian_energy(reference, f.y0, f.y1);
+  write_image((dir / "nearest.png").string(), nearest);
+  write_image((dir / "trilinear.png").string(), trilinear);
+  write_image((dir / "reference.png").string(), reference);
+  return f;
 }
 
 }  // namespace shadelab::texture_test
