@@ -105,6 +105,24 @@ Agreement compare(const Scene& scene, const RenderSettings& settings, const Imag
   return result;
 }
 
+// Renders `settings` through both back ends and holds them to each other: at least 99.5% of pixels
+// within 1/255 in every channel, and every other pixel on a silhouette. The images are saved when they
+// disagree (or always, with SHADELAB_SAVE_IMAGES set). Returns the agreement for the caller to report.
+Agreement expect_back_ends_agree(const Scene& scene, const RenderSettings& settings, const std::string& name,
+                                 const std::filesystem::path& dir) {
+  const Image ray = render_ray(scene, settings);
+  const Image raster = render_raster(scene, settings);
+  const Agreement agreement = compare(scene, settings, ray, raster);
+  if (agreement.fraction < 0.995 || agreement.off_silhouette > 0 || std::getenv("SHADELAB_SAVE_IMAGES")) {
+    save(ray, dir, name + "_ray");
+    save(raster, dir, name + "_raster");
+    save(agreement.diff, dir, name + "_diff");
+  }
+  EXPECT_GE(agreement.fraction, 0.995) << name << "; images in " << dir << "\n" << agreement.examples;
+  EXPECT_EQ(agreement.off_silhouette, 0) << name << "; images in " << dir << "\n" << agreement.examples;
+  return agreement;
+}
+
 class RayRasterAgreement : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RayRasterAgreement, SamePictureForEveryLightingAndShadingModel) {
@@ -119,20 +137,11 @@ TEST_P(RayRasterAgreement, SamePictureForEveryLightingAndShadingModel) {
       settings.lighting = lighting;
       settings.shading = shading;
       settings.threads = 2;
-      const Image ray = render_ray(scene, settings);
-      const Image raster = render_raster(scene, settings);
-      const Agreement agreement = compare(scene, settings, ray, raster);
       const std::string name = std::string(to_string(lighting)) + "_" + std::string(to_string(shading));
+      const Agreement agreement = expect_back_ends_agree(scene, settings, name, dir);
       std::printf("[ agree    ] %-8s %-22s %.4f of pixels within 1/255 (%d differ, %d off silhouettes)\n",
                   GetParam().c_str(), name.c_str(), agreement.fraction, agreement.mismatches, agreement.off_silhouette);
       worst = std::min(worst, agreement.fraction);
-      if (agreement.fraction < 0.995 || agreement.off_silhouette > 0) {
-        save(ray, dir, name + "_ray");
-        save(raster, dir, name + "_raster");
-        save(agreement.diff, dir, name + "_diff");
-      }
-      EXPECT_GE(agreement.fraction, 0.995) << name << "; images in " << dir << "\n" << agreement.examples;
-      EXPECT_EQ(agreement.off_silhouette, 0) << name << "; images in " << dir << "\n" << agreement.examples;
     }
   RecordProperty("worst_fraction", std::to_string(worst));
 }
@@ -172,18 +181,9 @@ TEST(RayRasterAgreementFaces, MirroredTwoSidedAndCulled) {
           settings.cull = cull;
           settings.lighting = lighting;
           settings.shading = shading;
-          const Image ray = render_ray(s, settings);
-          const Image raster = render_raster(s, settings);
-          const Agreement agreement = compare(s, settings, ray, raster);
           const std::string name = std::string(two_sided ? "two_sided_" : "one_sided_") + std::string(to_string(cull)) +
                                    "_" + std::string(to_string(lighting)) + "_" + std::string(to_string(shading));
-          if (agreement.fraction < 0.995 || agreement.off_silhouette > 0 || std::getenv("SHADELAB_SAVE_IMAGES")) {
-            save(ray, dir, name + "_ray");
-            save(raster, dir, name + "_raster");
-            save(agreement.diff, dir, name + "_diff");
-          }
-          EXPECT_GE(agreement.fraction, 0.995) << name << "; images in " << dir << "\n" << agreement.examples;
-          EXPECT_EQ(agreement.off_silhouette, 0) << name << "; images in " << dir << "\n" << agreement.examples;
+          expect_back_ends_agree(s, settings, name, dir);
         }
 }
 
@@ -263,19 +263,10 @@ TEST(RayRasterAgreementTextures, TexturedBumpMappedAndNormalMapped) {
       RenderSettings settings = s.settings;
       settings.lighting = lighting;
       settings.shading = shading;
-      const Image ray = render_ray(s, settings);
-      const Image raster = render_raster(s, settings);
-      const Agreement agreement = compare(s, settings, ray, raster);
       const std::string name = std::string(to_string(lighting)) + "_" + std::string(to_string(shading));
+      const Agreement agreement = expect_back_ends_agree(s, settings, name, dir);
       std::printf("[ agree    ] textured %-22s %.4f of pixels within 1/255 (%d differ, %d off silhouettes)\n",
                   name.c_str(), agreement.fraction, agreement.mismatches, agreement.off_silhouette);
-      if (agreement.fraction < 0.995 || agreement.off_silhouette > 0 || std::getenv("SHADELAB_SAVE_IMAGES")) {
-        save(ray, dir, name + "_ray");
-        save(raster, dir, name + "_raster");
-        save(agreement.diff, dir, name + "_diff");
-      }
-      EXPECT_GE(agreement.fraction, 0.995) << name << "; images in " << dir << "\n" << agreement.examples;
-      EXPECT_EQ(agreement.off_silhouette, 0) << name << "; images in " << dir << "\n" << agreement.examples;
     }
 }
 
