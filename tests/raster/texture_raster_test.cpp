@@ -17,26 +17,11 @@ namespace {
 using namespace shadelab;
 using namespace shadelab::texture_test;
 
-const Vec3 kLightDirection = glm::normalize(Vec3(-1.0f, -1.0f, 0.0f));  // light travelling down and to −x
-
-// ρd/π·E·max(N·L, 0) with E = 1: the Lambert radiance of the top-view plane for normal n.
-float lambert_radiance(Vec3 n) { return 0.8f / kPi * std::max(glm::dot(n, -kLightDirection), 0.0f); }
-
 TEST(TextureRaster, BumpMappedSineRidgeShadesWithTheAnalyticNormal) {
   const auto dir = test::output_dir();
-  Scene s = top_view_scene(128, kLightDirection);
-  s.materials[0].front.bump_map = write_ridge_height(dir);
-  s.materials[0].front.bump_scale = 0.15f;
-  s.materials[0].back = s.materials[0].front;
+  const Scene s = bump_ridge_scene(dir);
   const Image image = render_raster(s, s.settings);
-  double worst = 0.0;
-  for (int y = 4; y < 124; y += 8)
-    for (int x = 2; x < 126; ++x) {
-      const double u = top_view_u(x, 128);
-      // y = s·h(u), x = 2(u − ½): the displaced surface's normal is normalize(−s·h'(u)/2, 1, 0).
-      const Vec3 n = glm::normalize(Vec3(static_cast<float>(-0.15 * ridge_slope(u) / 2.0), 1.0f, 0.0f));
-      worst = std::max(worst, static_cast<double>(std::abs(image.at(x, y).r - lambert_radiance(n))));
-    }
+  const double worst = worst_bump_ridge_error(image);
   std::printf("[ bump     ] raster: worst |L − L_analytic| %.2e (L flat %.4f)\n", worst, lambert_radiance(Vec3(0, 1, 0)));
   EXPECT_LT(worst, 2e-3 * lambert_radiance(Vec3(0, 1, 0)));
   // The geometry is untouched: the unbumped render differs only in shading, never in coverage.

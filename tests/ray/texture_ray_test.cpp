@@ -17,23 +17,9 @@ namespace {
 using namespace shadelab;
 using namespace shadelab::texture_test;
 
-const Vec3 kLightDirection = glm::normalize(Vec3(-1.0f, -1.0f, 0.0f));
-float lambert_radiance(Vec3 n) { return 0.8f / kPi * std::max(glm::dot(n, -kLightDirection), 0.0f); }
-
 TEST(TextureRay, BumpMappedSineRidgeShadesWithTheAnalyticNormal) {
-  const auto dir = test::output_dir();
-  Scene s = top_view_scene(128, kLightDirection);
-  s.materials[0].front.bump_map = write_ridge_height(dir);
-  s.materials[0].front.bump_scale = 0.15f;
-  s.materials[0].back = s.materials[0].front;
-  const Image image = render_ray(s, s.settings);
-  double worst = 0.0;
-  for (int y = 4; y < 124; y += 8)
-    for (int x = 2; x < 126; ++x) {
-      const double u = top_view_u(x, 128);
-      const Vec3 n = glm::normalize(Vec3(static_cast<float>(-0.15 * ridge_slope(u) / 2.0), 1.0f, 0.0f));
-      worst = std::max(worst, static_cast<double>(std::abs(image.at(x, y).r - lambert_radiance(n))));
-    }
+  const Scene s = bump_ridge_scene(test::output_dir());
+  const double worst = worst_bump_ridge_error(render_ray(s, s.settings));
   std::printf("[ bump     ] ray: worst |L − L_analytic| %.2e\n", worst);
   EXPECT_LT(worst, 2e-3 * lambert_radiance(Vec3(0, 1, 0)));
 }

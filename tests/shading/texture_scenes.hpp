@@ -4,6 +4,7 @@
 // where a user's 8-bit file matters). Must not touch: library code.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -129,6 +130,33 @@ inline Image box_down(const Image& big, int factor) {
       small.at(x, y) = sum / static_cast<float>(factor * factor);
     }
   return small;
+}
+
+// The light of the top-view scenes, travelling down and to −x, and the Lambert radiance
+// ρd/π·E·max(N·L, 0) (E = 1, ρd = 0.8) it gives a surface of normal n.
+inline const Vec3 kLightDirection = glm::normalize(Vec3(-1.0f, -1.0f, 0.0f));
+inline float lambert_radiance(Vec3 n) { return 0.8f / kPi * std::max(glm::dot(n, -kLightDirection), 0.0f); }
+
+// The top-view plane bump-mapped with the sine ridge (bump_scale 0.15), for either back end.
+inline Scene bump_ridge_scene(const std::filesystem::path& dir) {
+  Scene s = top_view_scene(128, kLightDirection);
+  s.materials[0].front.bump_map = write_ridge_height(dir);
+  s.materials[0].front.bump_scale = 0.15f;
+  s.materials[0].back = s.materials[0].front;
+  return s;
+}
+
+// The largest |L − L_analytic| over the ridge scene's image: with y = s·h(u) and x = 2(u − ½), the
+// displaced surface's normal is normalize(−s·h'(u)/2, 1, 0).
+inline double worst_bump_ridge_error(const Image& image) {
+  double worst = 0.0;
+  for (int y = 4; y < 124; y += 8)
+    for (int x = 2; x < 126; ++x) {
+      const double u = top_view_u(x, 128);
+      const Vec3 n = glm::normalize(Vec3(static_cast<float>(-0.15 * ridge_slope(u) / 2.0), 1.0f, 0.0f));
+      worst = std::max(worst, static_cast<double>(std::abs(image.at(x, y).r - lambert_radiance(n))));
+    }
+  return worst;
 }
 
 // The moiré measure of a back end: the grazing checkerboard rendered with nearest-texel and with

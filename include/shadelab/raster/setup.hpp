@@ -93,6 +93,33 @@ struct TriangleConstants {
   [[no_unique_address]] typename Traits::PrimitiveData primitive{};
 };
 
+// Calls covered(x, y) for every pixel centre of `r` that passes the three edge tests (all three edge
+// functions non-negative: the top-left rule is folded into their constants), row by row; stops, and
+// returns true, as soon as `covered` returns true. The one walk that both setup's coverage check and
+// the tile loop (tile.hpp) use, so the two can never disagree about a pixel.
+template <class Covered>
+inline bool for_each_covered_centre(const std::array<EdgeFunction, 3>& edges, const PixelRect& r, Covered&& covered) {
+  const EdgeFunction& e0 = edges[0];
+  const EdgeFunction& e1 = edges[1];
+  const EdgeFunction& e2 = edges[2];
+  std::int64_t row0 = e0.c + r.min_x * e0.step_x + r.min_y * e0.step_y;
+  std::int64_t row1 = e1.c + r.min_x * e1.step_x + r.min_y * e1.step_y;
+  std::int64_t row2 = e2.c + r.min_x * e2.step_x + r.min_y * e2.step_y;
+  for (int y = r.min_y; y <= r.max_y; ++y) {
+    std::int64_t w0 = row0, w1 = row1, w2 = row2;
+    for (int x = r.min_x; x <= r.max_x; ++x) {
+      if ((w0 | w1 | w2) >= 0 && covered(x, y)) return true;  // sign bits clear: inside all three
+      w0 += e0.step_x;
+      w1 += e1.step_x;
+      w2 += e2.step_x;
+    }
+    row0 += e0.step_y;
+    row1 += e1.step_y;
+    row2 += e2.step_y;
+  }
+  return false;
+}
+
 namespace detail {
 
 inline std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
@@ -128,28 +155,9 @@ inline std::int64_t bounds_pixel_count(const PixelRect& r) {
   return (static_cast<std::int64_t>(r.max_x) - r.min_x + 1) * (static_cast<std::int64_t>(r.max_y) - r.min_y + 1);
 }
 
-// Whether any pixel centre in (non-empty) `r` passes the three edge tests — the same integer evaluation
-// and sign test as rasterize_in_tile (tile.hpp), so it agrees with the per-pixel loop exactly.
+// Whether any pixel centre in (non-empty) `r` is covered.
 inline bool covers_any_centre(const std::array<EdgeFunction, 3>& edges, const PixelRect& r) {
-  const EdgeFunction& e0 = edges[0];
-  const EdgeFunction& e1 = edges[1];
-  const EdgeFunction& e2 = edges[2];
-  std::int64_t row0 = e0.c + r.min_x * e0.step_x + r.min_y * e0.step_y;
-  std::int64_t row1 = e1.c + r.min_x * e1.step_x + r.min_y * e1.step_y;
-  std::int64_t row2 = e2.c + r.min_x * e2.step_x + r.min_y * e2.step_y;
-  for (int y = r.min_y; y <= r.max_y; ++y) {
-    std::int64_t w0 = row0, w1 = row1, w2 = row2;
-    for (int x = r.min_x; x <= r.max_x; ++x) {
-      if ((w0 | w1 | w2) >= 0) return true;
-      w0 += e0.step_x;
-      w1 += e1.step_x;
-      w2 += e2.step_x;
-    }
-    row0 += e0.step_y;
-    row1 += e1.step_y;
-    row2 += e2.step_y;
-  }
-  return false;
+  return for_each_covered_centre(edges, r, [](int, int) { return true; });
 }
 
 }  // namespace detail

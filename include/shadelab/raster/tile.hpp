@@ -38,38 +38,20 @@ void rasterize_in_tile(const S& shader, const TriangleSetup<S>& tri, const Pixel
                        bool depth_test) {
   const PixelRect r = intersect(tri.bounds, tile);
   if (r.empty()) return;
-  const EdgeFunction& e0 = tri.edges[0];
-  const EdgeFunction& e1 = tri.edges[1];
-  const EdgeFunction& e2 = tri.edges[2];
-  std::int64_t row0 = e0.c + r.min_x * e0.step_x + r.min_y * e0.step_y;
-  std::int64_t row1 = e1.c + r.min_x * e1.step_x + r.min_y * e1.step_y;
-  std::int64_t row2 = e2.c + r.min_x * e2.step_x + r.min_y * e2.step_y;
   const std::size_t stride = static_cast<std::size_t>(target.width());
-  for (int y = r.min_y; y <= r.max_y; ++y) {
-    std::int64_t w0 = row0, w1 = row1, w2 = row2;
-    const float z_row = tri.z.b * static_cast<float>(y) + tri.z.c;
-    const std::size_t row_start = static_cast<std::size_t>(y) * stride;
-    for (int x = r.min_x; x <= r.max_x; ++x) {
-      if ((w0 | w1 | w2) >= 0) {  // all three non-negative: the sign bits are clear
-        const std::size_t i = row_start + static_cast<std::size_t>(x);
-        const float z = tri.z.a * static_cast<float>(x) + z_row;
-        if constexpr (!ShaderTraits<S>::writes_colour) {  // a depth pass: no fragment, no colour
-          if (z < target.depth[i]) target.depth[i] = z;
-        } else if (!depth_test) {
-          target.colour.pixels[i] = fragment_stage(shader, tri, x, y);
-        } else if (z < target.depth[i]) {  // early depth test: fragments never change depth
-          target.depth[i] = z;
-          target.colour.pixels[i] = fragment_stage(shader, tri, x, y);
-        }
-      }
-      w0 += e0.step_x;
-      w1 += e1.step_x;
-      w2 += e2.step_x;
+  for_each_covered_centre(tri.edges, r, [&](int x, int y) {
+    const std::size_t i = static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x);
+    const float z = tri.z.a * static_cast<float>(x) + (tri.z.b * static_cast<float>(y) + tri.z.c);
+    if constexpr (!ShaderTraits<S>::writes_colour) {  // a depth pass: no fragment, no colour
+      if (z < target.depth[i]) target.depth[i] = z;
+    } else if (!depth_test) {
+      target.colour.pixels[i] = fragment_stage(shader, tri, x, y);
+    } else if (z < target.depth[i]) {  // early depth test: fragments never change depth
+      target.depth[i] = z;
+      target.colour.pixels[i] = fragment_stage(shader, tri, x, y);
     }
-    row0 += e0.step_y;
-    row1 += e1.step_y;
-    row2 += e2.step_y;
-  }
+    return false;  // every covered pixel
+  });
 }
 
 }  // namespace shadelab
