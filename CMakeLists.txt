@@ -39,7 +39,7 @@ shadelab_module(image   PUBLIC_DEPS shadelab_core PRIVATE_DEPS PkgConfig::STB ti
 shadelab_module(scene   PUBLIC_DEPS shadelab_core shadelab_image
                         PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt
                                      TinyGLTF::TinyGLTF assimp::assimp)
-shadelab_module(shading PUBLIC_DEPS shadelab_core shadelab_scene shadelab_image)
+shadelab_module(shading PUBLIC_DEPS shadelab_core shadelab_scene shadelab_image PRIVATE_DEPS fmt::fmt)
 shadelab_module(raster  PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
 shadelab_module(ray     PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
 shadelab_module(render  PUBLIC_DEPS shadelab_core shadelab_image shadelab_scene shadelab_raster shadelab_ray)
@@ -54,7 +54,7 @@ target_link_libraries(shadelab INTERFACE shadelab_core shadelab_image shadelab_s
 add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp)
 set_target_properties(shadelab_cli PROPERTIES OUTPUT_NAME shadelab)
 target_include_directories(shadelab_cli PRIVATE src)
-target_link_libraries(shadelab_cli PRIVATE shadelab CLI11::CLI11 fmt::fmt)
+target_link_libraries(shadelab_cli PRIVATE shadelab CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(shadelab_cli PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
 shadelab_warnings(shadelab_cli)
 

@@ -11,12 +11,14 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/image/io.hpp"
 #include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/render/render.hpp"
 #include "shadelab/scene/load.hpp"
+#include "shadelab/shading/lighting.hpp"
 #include "shadelab/shading/surface.hpp"
 #include "shadelab/core/parallel.hpp"
 #include "shadelab/tools/bench.hpp"
@@ -57,7 +59,7 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.height) s.height = *o.height;
   if (o.threads) s.threads = *o.threads;
   if (o.lighting)
-    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl");
+    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none");
   if (o.shading) s.shading = parse_or_throw("--shading", *o.shading, parse_shading_model, "flat, gouraud, phong");
   if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path");
   if (o.cull) s.cull = parse_or_throw("--cull", *o.cull, parse_cull_mode, "none, back");
@@ -144,7 +146,7 @@ extern "C" void on_interrupt(int) { interrupted.store(true); }
 PathStats render_path_progressively(const Scene& scene, const RenderSettings& settings, const std::string& output,
                                     bool quiet, std::optional<double> max_seconds, bool& over_time) {
   validate_settings(settings);
-  const EncodeSettings encode{settings.exposure, settings.output};
+  const EncodeSettings encode = encode_settings(settings);
   const bool live = !quiet && isatty(STDERR_FILENO);
   interrupted.store(false);
   auto previous = std::signal(SIGINT, on_interrupt);
@@ -184,11 +186,16 @@ int render_command(const RenderOptions& options) {
   check_output_path(options.output);
   const auto start = std::chrono::steady_clock::now();
   Scene scene = load_viewed_scene(options.scene, options.view, options.settings);
+  validate_scene(scene);
   RenderSettings settings = scene.settings;
   apply_overrides(options.settings, settings);
   check_output_alpha(settings, options.output);
-  for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
-  for (const std::string& w : texture_warnings(scene, settings)) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
+  std::vector<std::string> warnings = scene.warnings;
+  for (std::string& w : texture_warnings(scene, settings)) warnings.push_back(std::move(w));
+  for (std::string& w : lighting_warnings(scene, settings)) warnings.push_back(std::move(w));
+  if (!options.quiet)
+    for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
+  const OutputEncoding encoding = encoding_for(image_format_for(options.output), settings.output);
   std::string extra;
   bool stopped = false, over_time = false;
   if (settings.backend == Backend::path) {
@@ -198,16 +205,33 @@ int render_command(const RenderOptions& options) {
                         over_time ? " (the --max-seconds budget)" : "", stats.samples_per_second / 1e6);
     stopped = stats.stopped && !over_time;
   } else {
-    write_image(options.output, render(scene, settings), EncodeSettings{settings.exposure, settings.output});
+    write_image(options.output, render(scene, settings), encode_settings(settings));
     if (settings.samples > 1) extra = fmt::format(", {} samples per pixel", settings.samples);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!options.quiet || stopped)
-    std::printf("shadelab: %s %s (%dx%d, %s lighting, %s shading, %s, %zu triangles%s, %.2f s)\n",
+  if (options.json) {
+    nlohmann::json report = {{"output", absolute(options.output)},
+                             {"width", settings.width},
+                             {"height", settings.height},
+                             {"lighting", to_string(settings.lighting)},
+                             {"shading", to_string(settings.shading)},
+                             {"backend", to_string(settings.backend)},
+                             {"triangles", scene.triangle_count()},
+                             {"encoding", to_string(encoding)},
+                             {"exposure", settings.exposure},
+                             {"samples", settings.backend == Backend::path ? settings.samples_per_pixel : settings.samples},
+                             {"seconds", seconds},
+                             {"stopped", stopped},
+                             {"warnings", warnings}};
+    std::printf("%s\n", report.dump().c_str());
+  } else if (!options.quiet || stopped) {
+    std::printf("shadelab: %s %s (%dx%d, %s lighting, %s shading, %s, %zu triangles%s, %s, %.2f s)\n",
                 stopped ? "stopped early; wrote" : "wrote", absolute(options.output).c_str(), settings.width,
                 settings.height, std::string(to_string(settings.lighting)).c_str(),
                 std::string(to_string(settings.shading)).c_str(), std::string(to_string(settings.backend)).c_str(),
-                scene.triangle_count(), extra.c_str(), seconds);
+                scene.triangle_count(), extra.c_str(),
+                encoding == OutputEncoding::linear ? "linear radiance" : "sRGB-encoded", seconds);
+  }
   return stopped ? 130 : 0;  // 130: stopped by Ctrl-C, as shells report it
 }
 
@@ -220,11 +244,20 @@ int sheet_command(const SheetOptions& options) {
   settings.height = options.cell_height;
   SheetLayout layout;
   for (const std::string& l : options.lighting)
-    layout.lighting.push_back(parse_or_throw("--lighting", l, parse_lighting_model, "lambert, phong, blinn-phong, gl"));
+    layout.lighting.push_back(parse_or_throw("--lighting", l, parse_lighting_model, "lambert, phong, blinn-phong, gl, none"));
   for (const std::string& s : options.shading)
     layout.shading.push_back(parse_or_throw("--shading", s, parse_shading_model, "flat, gouraud, phong"));
+  validate_scene(scene);
+  std::vector<std::string> warnings = scene.warnings;
+  for (LightingModel lighting : layout.lighting) {
+    RenderSettings row = settings;
+    row.lighting = lighting;
+    for (std::string& w : lighting_warnings(scene, row))
+      if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(std::move(w));
+  }
+  for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
   const Image sheet = make_comparison_sheet(scene, settings, layout);
-  write_image(options.output, sheet, EncodeSettings{settings.exposure, settings.output});
+  write_image(options.output, sheet, encode_settings(settings));
   std::printf("shadelab: wrote %s (%zu x %zu renders of %s)\n", absolute(options.output).c_str(),
               layout.lighting.size(), layout.shading.size(), options.scene.c_str());
   return 0;

@@ -59,6 +59,7 @@ struct RenderOptions {
   ViewOptions view;
   std::optional<double> max_seconds;  // the path tracer stops (a valid picture) after this long
   bool quiet = false;
+  bool json = false;  // one JSON object on stdout instead of the "wrote" line
 };
 int render_command(const RenderOptions& options);
 

@@ -51,14 +51,15 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
   using shadelab::kMaxImageSide;
   optional_option(app, "--width", s.width, "image width in pixels")->check(CLI::Range(1, kMaxImageSide));
   optional_option(app, "--height", s.height, "image height in pixels")->check(CLI::Range(1, kMaxImageSide));
-  optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl"}));
+  optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit)")
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
   optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster) or path (path-traced reference)")
       ->check(CLI::IsMember({"raster", "ray", "path"}));
   optional_option(app, "--cull", s.cull, "face culling: none, back")->check(CLI::IsMember({"none", "back"}));
-  optional_option(app, "--encoding", s.encoding, "output encoding: srgb (for display) or linear")
+  optional_option(app, "--encoding", s.encoding,
+                  "output encoding: srgb (for display) or linear; default: srgb for .png/.ppm, linear radiance for .pfm/.exr")
       ->check(CLI::IsMember({"srgb", "linear"}));
   optional_vec3(app, "--ambient", s.ambient, "global ambient light (GL_LIGHT_MODEL_AMBIENT)");
   optional_vec3(app, "--background", s.background, "background colour (linear)");
@@ -96,6 +97,7 @@ int main(int argc, char** argv) {
   render_cmd->add_option("scene", render.scene, "a .json scene file, a model (.obj .gltf .glb .stl .ply), or a built-in name (default: showcase)");
   render_cmd->add_option("-o,--out", render.output, "output image: .png, .ppm, .pfm or .exr")->required();
   render_cmd->add_flag("-q,--quiet", render.quiet, "print nothing on success");
+  render_cmd->add_flag("--json", render.json, "print what was rendered as one JSON object (output, size, models, encoding, seconds, warnings)");
   render_cmd->add_flag("--ortho", render.view.orthographic, "orthographic camera with the same framing");
   optional_option(*render_cmd, "--max-triangles", render.view.max_triangles,
                   "refuse scenes with more triangles than this (a size budget)");
@@ -119,7 +121,7 @@ int main(int argc, char** argv) {
   sheet_cmd->add_option("scene", sheet.scene, "a scene file, model or built-in name (default: showcase)");
   sheet_cmd->add_option("-o,--out", sheet.output, "output image")->required();
   sheet_cmd->add_option("--rows", sheet.lighting, "lighting models, one row each")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl"}));
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
   sheet_cmd->add_option("--columns", sheet.shading, "shading models, one column each")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   sheet_cmd->add_option("--cell-width", sheet.cell_width, "width of one render")->check(CLI::Range(16, 4096));

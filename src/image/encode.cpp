@@ -46,9 +46,10 @@ std::uint8_t quantize_8bit(float c) {
 Image apply_encoding(const Image& linear, const EncodeSettings& settings) {
   Image out = linear;
   const float gain = std::exp2(settings.exposure);
+  const bool srgb = settings.encoding.value_or(OutputEncoding::srgb) == OutputEncoding::srgb;
   for (Vec3& p : out.pixels) {
     if (gain != 1.0f) p *= gain;
-    if (settings.encoding == OutputEncoding::srgb)
+    if (srgb)
       p = Vec3(linear_to_srgb(p.x), linear_to_srgb(p.y), linear_to_srgb(p.z));
   }
   // Alpha is coverage, not light: neither exposure nor the transfer curve applies to it.

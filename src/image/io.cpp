@@ -464,13 +464,22 @@ ImageFormat image_format_for(const std::string& path) {
   fail(path, "unsupported image format '" + fs::path(path).extension().string() + "'; expected .png, .ppm, .pfm or .exr");
 }
 
-void write_image(const std::string& path, const Image& linear, const EncodeSettings& settings) {
+bool is_float_format(ImageFormat format) { return format == ImageFormat::pfm || format == ImageFormat::exr; }
+
+OutputEncoding encoding_for(ImageFormat format, std::optional<OutputEncoding> requested) {
+  if (requested) return *requested;
+  return is_float_format(format) ? OutputEncoding::linear : OutputEncoding::srgb;
+}
+
+OutputEncoding write_image(const std::string& path, const Image& linear, const EncodeSettings& settings) {
   const ImageFormat format = image_format_for(path);
+  EncodeSettings resolved = settings;
+  resolved.encoding = encoding_for(format, settings.encoding);
   assert(linear.pixels.size() == static_cast<std::size_t>(linear.width) * static_cast<std::size_t>(linear.height));
   if (linear.width < 1 || linear.height < 1) fail(path, "cannot write an empty image");
   // Float formats keep values above 1 (and the extended sRGB curve there); 8-bit formats clamp in
   // quantize_8bit.
-  const Image encoded = apply_encoding(linear, settings);
+  const Image encoded = apply_encoding(linear, resolved);
   std::string bytes;
   switch (format) {
     case ImageFormat::png: bytes = encode_png(path, encoded); break;
@@ -479,6 +488,7 @@ void write_image(const std::string& path, const Image& linear, const EncodeSetti
     case ImageFormat::exr: bytes = encode_exr(path, encoded); break;
   }
   write_file_atomically(path, bytes);
+  return *resolved.encoding;
 }
 
 Image read_image(const std::string& path) {

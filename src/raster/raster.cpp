@@ -35,7 +35,7 @@ void draw_object(const ObjectUniforms& u, const RenderSettings& settings, const 
   if (maps) {
     switch (settings.shading) {
       case ShadingModel::flat:
-        if (settings.lighting == LightingModel::gl)
+        if (is_opengl_model(settings.lighting))
           draw(ShadowedGlFlatShader{GouraudShader{u}, maps}, mesh, target, options);
         else draw(ShadowedFlatShader{FlatShader{u}, maps}, mesh, target, options);
         return;
@@ -45,7 +45,7 @@ void draw_object(const ObjectUniforms& u, const RenderSettings& settings, const 
   }
   switch (settings.shading) {
     case ShadingModel::flat:
-      if (settings.lighting == LightingModel::gl) draw(GlFlatShader{GouraudShader{u}}, mesh, target, options);
+      if (is_opengl_model(settings.lighting)) draw(GlFlatShader{GouraudShader{u}}, mesh, target, options);
       else draw(FlatShader{u}, mesh, target, options);
       return;
     case ShadingModel::gouraud: draw(GouraudShader{u}, mesh, target, options); return;
@@ -58,7 +58,7 @@ void draw_textured_object(const ObjectUniforms& u, const TextureUniforms& t, con
                           const MeshView& mesh, RenderTarget& target, const DrawOptions& options) {
   switch (settings.shading) {
     case ShadingModel::flat:
-      if (settings.lighting == LightingModel::gl) draw(TexturedGouraudShader{u, t, true}, mesh, target, options);
+      if (is_opengl_model(settings.lighting)) draw(TexturedGouraudShader{u, t, true}, mesh, target, options);
       else draw(TexturedFlatShader{u, t}, mesh, target, options);
       return;
     case ShadingModel::gouraud: draw(TexturedGouraudShader{u, t, false}, mesh, target, options); return;

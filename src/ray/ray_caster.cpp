@@ -135,7 +135,7 @@ struct RayCaster {
       any_textured |= t;
     }
     if (settings.shading == ShadingModel::gouraud ||
-        (settings.shading == ShadingModel::flat && settings.lighting == LightingModel::gl))
+        (settings.shading == ShadingModel::flat && is_opengl_model(settings.lighting)))
       light_vertices();
     else if (settings.shading == ShadingModel::flat)
       light_faces();
@@ -296,7 +296,7 @@ struct RayCaster {
         return colour;
       }
       case ShadingModel::flat:
-        if (settings.lighting == LightingModel::gl) {
+        if (is_opengl_model(settings.lighting)) {
           const std::uint32_t v = world.vertex(t, 2);  // the provoking vertex is the last one
           return recompute ? vertex_colour(*c, t, v, back_side) : (back_side ? vertex_back[v] : vertex_front[v]);
         }
@@ -367,7 +367,7 @@ struct RayCaster {
         const ShadingContext& c = shadow_context(t, p, front, nullptr, scratch, shadowed);
         const bool recompute = &c != &context;
         const Vec3 texel = diffuse_texel(back_side ? maps.back : maps.front, uv, footprint);
-        if (settings.lighting == LightingModel::gl) {
+        if (is_opengl_model(settings.lighting)) {
           const std::uint32_t v = world.vertex(t, 2);  // the provoking vertex is the last one
           return modulate(context, recompute ? vertex_split(c, t, v, back_side)
                                              : (back_side ? vertex_split_back[v] : vertex_split_front[v]), texel);

@@ -85,7 +85,14 @@ void validate_settings(const RenderSettings& s) {
                      s.width, s.height, s.samples, big_w, big_h, kMaxImageSide, kMaxSupersampledPixels));
 }
 
+void validate_scene(const Scene& scene) {
+  if (scene.triangle_count() == 0)
+    throw InputError(scene.name, "objects",
+                     "the scene has nothing to render: expected at least one object with triangles (a mesh or a primitive)");
+}
+
 Image render(const Scene& scene, const RenderSettings& settings) {
+  validate_scene(scene);
   validate_settings(settings);
   const int s = grid_side(settings);
   if (s == 1) return render_once(scene, settings);

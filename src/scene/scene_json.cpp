@@ -1,5 +1,6 @@
 // src/scene/scene_json.cpp — JSON scene files (SCENE_FORMAT.md): the document, camera, settings and
 // materials. Lights and objects live in scene_json_lights.cpp and scene_json_objects.cpp.
+#include <array>
 #include <fstream>
 #include <sstream>
 
@@ -58,7 +59,7 @@ RenderSettings parse_settings(const JsonNode& node) {
   if (auto v = node.find("width")) s.width = static_cast<int>(v->integer_in(1, kMaxImageSide));
   if (auto v = node.find("height")) s.height = static_cast<int>(v->integer_in(1, kMaxImageSide));
   // The names come from settings.cpp, so the file and the command line accept the same words.
-  if (auto v = node.find("lighting")) s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl"}));
+  if (auto v = node.find("lighting")) s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl", "none"}));
   if (auto v = node.find("shading")) s.shading = *parse_shading_model(v->one_of({"flat", "gouraud", "phong"}));
   if (auto v = node.find("backend")) s.backend = *parse_backend(v->one_of({"raster", "ray", "path"}));
   if (auto v = node.find("ambient")) s.ambient = v->color();
@@ -67,7 +68,7 @@ RenderSettings parse_settings(const JsonNode& node) {
   if (auto v = node.find("two_sided")) s.two_sided = v->boolean();
   if (auto v = node.find("cull")) s.cull = *parse_cull_mode(v->one_of({"none", "back"}));
   if (auto v = node.find("exposure")) s.exposure = v->number_in(-64.0f, 64.0f);
-  if (auto v = node.find("output")) s.output = *parse_output_encoding(v->one_of({"srgb", "linear"}));
+  if (auto v = node.find("output")) s.output = parse_output_encoding(v->one_of({"srgb", "linear"}));
   // Keys this project adds to the format (never changing the meaning of the contract's own).
   if (auto v = node.find("shadows")) s.shadows = v->boolean();
   if (auto v = node.find("spp")) s.samples_per_pixel = static_cast<int>(v->integer_in(1, 1 << 20));
@@ -140,8 +141,18 @@ Scene parse_scene_json(const std::string& text, const std::string& path) {
   if (auto v = root.find("settings")) scene.settings = json::parse_settings(*v);
   // Materials before objects: objects name them.
   if (auto v = root.find("materials")) json::parse_materials(*v, parse);
-  if (auto v = root.find("lights"))
-    for (const json::JsonNode& light : v->elements()) scene.lights.push_back(json::parse_light(light));
+  if (auto v = root.find("lights")) {
+    std::array<bool, GlLight::kOpenGlLights> index_taken{};
+    for (const json::JsonNode& light : v->elements()) {
+      scene.lights.push_back(json::parse_light(light));
+      // Two lights cannot both be GL_LIGHTi.
+      if (const auto* gl = std::get_if<GlLight>(&scene.lights.back().source); gl && gl->index >= 0) {
+        if (index_taken[static_cast<std::size_t>(gl->index)])
+          light.at("index").fail(fmt::format("expected each index once; another gl light is already GL_LIGHT{}", gl->index));
+        index_taken[static_cast<std::size_t>(gl->index)] = true;
+      }
+    }
+  }
   if (auto v = root.find("objects")) json::parse_objects(*v, parse);
   return scene;
 }

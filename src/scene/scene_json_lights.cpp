@@ -47,10 +47,15 @@ SpotLight parse_spot(const JsonNode& node) {
 }
 
 GlLight parse_gl(const JsonNode& node) {
-  node.expect_object({"type", "enabled", "area_proxy", "position", "ambient", "diffuse", "specular", "attenuation", "spot_direction",
-                      "spot_exponent", "spot_cutoff"},
+  node.expect_object({"type", "enabled", "area_proxy", "index", "position", "ambient", "diffuse", "specular", "attenuation",
+                      "spot_direction", "spot_exponent", "spot_cutoff"},
                      "a gl light");
   GlLight light;
+  if (auto v = node.find("index")) {
+    light.index = static_cast<int>(v->integer_in(0, GlLight::kOpenGlLights - 1));
+    // GL_LIGHT0 alone has diffuse and specular (1, 1, 1, 1) by default (OpenGL 2.1, table 2.10).
+    if (light.index == 0) light.diffuse = light.specular = Vec3(1.0f);
+  }
   if (auto v = node.find("position")) {
     light.position = v->vec4();
     if (light.position.w == 0.0f && Vec3(light.position) == Vec3(0.0f))
@@ -67,7 +72,9 @@ GlLight parse_gl(const JsonNode& node) {
       v->fail("expected attenuation factors [constant, linear, quadratic] >= 0, not all zero");
   }
   if (auto v = node.find("spot_direction")) light.spot_direction = v->direction();
-  if (auto v = node.find("spot_exponent")) light.spot_exponent = v->number_in(0.0f, 128.0f);
+  // OpenGL refuses exponents above 128 (GL_INVALID_VALUE), as it does shininess; like shininess, they
+  // are accepted here (the other models take any exponent) and the gl model warns (lighting_warnings).
+  if (auto v = node.find("spot_exponent")) light.spot_exponent = v->number_in(0.0f, 10000.0f);
   if (auto v = node.find("spot_cutoff")) light.spot_cutoff = parse_cutoff(*v);
   return light;
 }

@@ -9,10 +9,11 @@ namespace {
 template <class Enum, std::size_t N>
 using Names = std::array<std::pair<Enum, std::string_view>, N>;
 
-constexpr Names<LightingModel, 4> kLighting{{{LightingModel::lambert, "lambert"},
+constexpr Names<LightingModel, 5> kLighting{{{LightingModel::lambert, "lambert"},
                                              {LightingModel::phong, "phong"},
                                              {LightingModel::blinn_phong, "blinn-phong"},
-                                             {LightingModel::gl, "gl"}}};
+                                             {LightingModel::gl, "gl"},
+                                             {LightingModel::none, "none"}}};
 constexpr Names<ShadingModel, 3> kShading{
     {{ShadingModel::flat, "flat"}, {ShadingModel::gouraud, "gouraud"}, {ShadingModel::phong, "phong"}}};
 constexpr Names<Backend, 3> kBackend{{{Backend::raster, "raster"}, {Backend::ray, "ray"}, {Backend::path, "path"}}};

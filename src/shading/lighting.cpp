@@ -104,6 +104,8 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
 
 Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceColours& m,
                 std::span<const float> visibility) {
+  // GL_LIGHTING disabled: the current colour, unlit (OpenGL 2.1 §2.14: "the color is ... the current color").
+  if (context.model == LightingModel::none) return glm::clamp(m.diffuse, Vec3(0.0f), Vec3(1.0f));
   const bool gl = context.model == LightingModel::gl;
   const bool true_view = (!gl || context.local_viewer) && !context.orthographic;
   const Vec3 to_eye = context.eye - position;
@@ -129,7 +131,8 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
     if (n_dot_l > 0.0f) {  // f = 0 where N·L ≤ 0
       float specular = 0.0f;
       switch (context.model) {
-        case LightingModel::lambert: break;
+        case LightingModel::lambert:
+        case LightingModel::none: break;
         case LightingModel::phong: specular = phong_specular(n, in.to_light, v, m.shininess); break;
         case LightingModel::blinn_phong:
         case LightingModel::gl: specular = blinn_phong_specular(n, half_vector(in.to_light, v), m.shininess); break;

@@ -24,10 +24,43 @@ void draw_label(Image& image, int x, int y, const char* text, int scale, Vec3 co
   }
 }
 
+int label_width(const std::string& text, int scale) {
+  return stb_easy_font_width(const_cast<char*>(text.c_str())) * scale;
+}
+
+std::string fit_label(const std::string& text, int scale, int width) {
+  if (label_width(text, scale) <= width) return text;
+  std::string shortened = text;
+  while (!shortened.empty() && label_width(shortened + "...", scale) > width) shortened.pop_back();
+  return shortened + "...";
+}
+
+namespace {
+
+std::string cell_label(LightingModel lighting, ShadingModel shading) {
+  return std::string(to_string(lighting)) + " / " + std::string(to_string(shading));
+}
+
+constexpr int kLabelMargin = 6;  // pixels left of each label (and kept free on its right)
+
+// One font size for every label of the sheet: twice the font's own size where every label fits its cell
+// at that size (and the label band is tall enough), else its own size; a label still too long is
+// shortened with "...", never drawn smaller than the others.
+int label_scale(const SheetLayout& layout, int cell_w) {
+  if (layout.label_height < 18) return 1;
+  for (LightingModel l : layout.lighting)
+    for (ShadingModel s : layout.shading)
+      if (label_width(cell_label(l, s), 2) > cell_w - 2 * kLabelMargin) return 1;
+  return 2;
+}
+
+}  // namespace
+
 Image make_comparison_sheet(const Scene& scene, const RenderSettings& settings, const SheetLayout& layout) {
   const int cell_w = settings.width, cell_h = settings.height, label_h = layout.label_height;
   const int columns = static_cast<int>(layout.shading.size());
   const int rows = static_cast<int>(layout.lighting.size());
+  const int scale = label_scale(layout, cell_w);
   Image sheet(columns * cell_w, rows * (cell_h + label_h), Vec3(0.02f));
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < columns; ++c) {
@@ -38,10 +71,8 @@ Image make_comparison_sheet(const Scene& scene, const RenderSettings& settings, 
       const int ox = c * cell_w, oy = r * (cell_h + label_h) + label_h;
       for (int y = 0; y < cell_h; ++y)
         for (int x = 0; x < cell_w; ++x) sheet.at(ox + x, oy + y) = image.at(x, y);
-      const std::string label = std::string(to_string(cell.lighting)) + " / " + std::string(to_string(cell.shading));
-      // Twice the font's size where the label fits the cell (about 12 pixels a character), else its own size.
-      const int scale = static_cast<int>(label.size()) * 12 + 12 <= cell_w && label_h >= 18 ? 2 : 1;
-      draw_label(sheet, ox + 6, oy - label_h + (label_h - 7 * scale) / 2, label.c_str(), scale, Vec3(1.0f));
+      const std::string label = fit_label(cell_label(cell.lighting, cell.shading), scale, cell_w - 2 * kLabelMargin);
+      draw_label(sheet, ox + kLabelMargin, oy - label_h + (label_h - 7 * scale) / 2, label.c_str(), scale, Vec3(1.0f));
     }
   }
   return sheet;

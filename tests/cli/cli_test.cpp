@@ -59,7 +59,7 @@ TEST(Cli, RenderWithoutASceneRendersTheShowcase) {
 
 TEST(Cli, EveryModelCombinationAndFormat) {
   const fs::path dir = shadelab::test::output_dir();
-  for (const char* lighting : {"lambert", "phong", "blinn-phong", "gl"})
+  for (const char* lighting : {"lambert", "phong", "blinn-phong", "gl", "none"})
     for (const char* shading : {"flat", "gouraud", "phong"}) {
       const fs::path out = dir / (std::string(lighting) + "-" + shading + ".ppm");
       const auto r = run_shadelab("render spheres -q --width 40 --height 30 --lighting " + std::string(lighting) +
@@ -79,7 +79,9 @@ TEST(Cli, ThreadCountDoesNotChangeTheImage) {
   const fs::path dir = shadelab::test::output_dir();
   std::string first;
   for (int threads : {1, 2, 5}) {
-    const fs::path out = dir / ("t" + std::to_string(threads) + ".pfm");
+    std::string name = "t";  // appended, not "t" + ...: GCC 12's -Wrestrict misfires on that
+    name += std::to_string(threads);
+    const fs::path out = dir / (name + ".pfm");
     ASSERT_EQ(run_shadelab("render showcase -q --width 97 --height 61 --threads " + std::to_string(threads) + " -o " +
                            quote(out.string()))
                   .exit_code,
@@ -217,6 +219,72 @@ TEST(Cli, SheetRendersAGrid) {
   const shadelab::Image sheet = shadelab::read_image(out.string());
   EXPECT_EQ(sheet.width, 3 * 40);
   EXPECT_EQ(sheet.height, 3 * (30 + 20));
+}
+
+TEST(Cli, ASceneWithNothingToDrawIsAMistake) {
+  const fs::path dir = shadelab::test::output_dir();
+  write_text(dir / "empty.json", "{}");
+  write_text(dir / "no-objects.json", R"({"lights": [{"type": "point", "position": [0, 2, 0]}], "objects": []})");
+  for (const char* scene : {"empty.json", "no-objects.json"}) {
+    for (const char* command : {"render", "sheet"}) {
+      const fs::path out = dir / (std::string(command) + "-" + scene + ".png");
+      expect_clean_failure(run_shadelab(std::string(command) + " " + quote((dir / scene).string()) + " -o " +
+                                        quote(out.string())),
+                           "nothing to render");
+      EXPECT_FALSE(fs::exists(out)) << command << " " << scene;
+    }
+    expect_clean_failure(run_shadelab("render " + quote((dir / scene).string()) + " --backend path -o " +
+                                      quote((dir / "path.png").string())),
+                         "objects");
+  }
+}
+
+TEST(Cli, EveryLabelOfASheetHasOneSize) {
+  // At 200-pixel cells "lambert / flat" would fit at twice the font's size and "blinn-phong / gouraud"
+  // would not: every label takes the size that fits them all.
+  const fs::path out = shadelab::test::output_dir() / "sheet.png";
+  const int cell_w = 200, cell_h = 30, label_h = 20;
+  const auto r = run_shadelab("sheet spheres --cell-width 200 --cell-height 30 -o " + quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const shadelab::Image sheet = shadelab::read_image(out.string());
+  // The font's strokes are one font unit wide, so the narrowest run of white pixels in a label is its
+  // size in pixels per font unit.
+  std::vector<int> stroke;
+  for (int row = 0; row < 3; ++row)
+    for (int column = 0; column < 3; ++column) {
+      int narrowest = cell_w, right = -1;
+      for (int y = 0; y < label_h; ++y) {
+        int run = 0;
+        for (int x = 0; x <= cell_w; ++x) {
+          const bool white = x < cell_w && sheet.at(column * cell_w + x, row * (cell_h + label_h) + y) == shadelab::Vec3(1.0f);
+          if (white) {
+            ++run;
+            right = std::max(right, x);
+          } else if (run > 0) {
+            narrowest = std::min(narrowest, run);
+            run = 0;
+          }
+        }
+      }
+      ASSERT_GE(right, 0) << "no label in cell " << row << "," << column;
+      EXPECT_LT(right, cell_w - 1) << "the label stays inside its cell";
+      stroke.push_back(narrowest);
+    }
+  for (int s : stroke) EXPECT_EQ(s, stroke.front());
+}
+
+TEST(Cli, WarnsAboutAMaterialThatReflectsMoreThanItReceives) {
+  const fs::path dir = shadelab::test::output_dir();
+  write_text(dir / "bright.json", R"({"materials": {"glowing": {"diffuse": [1.5, 0.2, 0.2]}},
+      "lights": [{"type": "point", "position": [0, 3, 0]}],
+      "objects": [{"primitive": "sphere", "material": "glowing"}]})");
+  const std::string scene = quote((dir / "bright.json").string());
+  const auto r = run_shadelab("render " + scene + " --width 16 --height 16 -o " + quote((dir / "b.png").string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;  // a warning, not a refusal
+  EXPECT_NE(r.output.find("warning: material 'glowing': diffuse reflectance (1.5"), std::string::npos) << r.output;
+  const auto gl = run_shadelab("render " + scene + " --lighting gl --width 16 --height 16 -o " +
+                               quote((dir / "g.png").string()));
+  EXPECT_EQ(gl.output.find("warning"), std::string::npos) << "OpenGL colours may exceed 1: " << gl.output;
 }
 
 }  // namespace

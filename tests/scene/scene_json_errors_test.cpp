@@ -48,6 +48,13 @@ TEST(SceneJsonErrors, UnknownKeyInAnObjectAndItsTransform) {
                       "objects[0].transform.rotation", "unknown key"));
 }
 
+TEST(SceneJsonErrors, GlLightIndexIsOneOfGlLight0To7AndTakenOnce) {
+  EXPECT_TRUE(rejects(R"({"lights": [{"type": "gl", "index": 8}]})", "lights[0].index", "expected an integer in [0, 7]"));
+  EXPECT_TRUE(rejects(R"({"lights": [{"type": "gl", "index": -1}]})", "lights[0].index", "expected an integer"));
+  EXPECT_TRUE(rejects(R"({"lights": [{"type": "gl", "index": 2}, {"type": "point"}, {"type": "gl", "index": 2}]})",
+                      "lights[2].index", "already GL_LIGHT2"));
+}
+
 TEST(SceneJsonErrors, WrongType) {
   EXPECT_TRUE(rejects(R"({"settings": {"width": "800"}})", "settings.width", "expected an integer, got a string"));
   EXPECT_TRUE(rejects(R"({"settings": {"two_sided": 1}})", "settings.two_sided", "expected true or false"));
@@ -101,7 +108,7 @@ TEST(SceneJsonErrors, AbsurdTessellation) {
 
 TEST(SceneJsonErrors, UnknownEnumListsTheChoices) {
   EXPECT_TRUE(rejects(R"({"settings": {"lighting": "cook-torrance"}})", "settings.lighting",
-                      "expected one of lambert, phong, blinn-phong, gl, got \"cook-torrance\""));
+                      "expected one of lambert, phong, blinn-phong, gl, none, got \"cook-torrance\""));
   EXPECT_TRUE(rejects(R"({"settings": {"shading": "smooth"}})", "settings.shading", "expected one of flat, gouraud, phong"));
   EXPECT_TRUE(rejects(R"({"objects": [{"primitive": "cone"}]})", "objects[0].primitive", "expected one of sphere, plane, cube, torus"));
 }

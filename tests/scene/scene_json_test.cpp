@@ -39,7 +39,7 @@ TEST(SceneJson, FullExampleOfTheFormatLandsInEveryField) {
   EXPECT_FALSE(s.two_sided);
   EXPECT_EQ(s.cull, CullMode::none);
   EXPECT_FLOAT_EQ(s.exposure, 0.0f);
-  EXPECT_EQ(s.output, OutputEncoding::srgb);
+  EXPECT_EQ(s.output, OutputEncoding::srgb);  // given in the file, so it applies to every format
 
   // The material, its texture paths anchored at the scene's folder, and its back.
   const auto red_it = std::find_if(scene.materials.begin(), scene.materials.end(), [](const Material& m) { return m.name == "red"; });
@@ -107,6 +107,7 @@ TEST(SceneJson, EmptySceneTakesTheDefaultsAndStaysUnlit) {
   EXPECT_EQ(scene.settings.width, settings.width);
   EXPECT_EQ(scene.settings.lighting, settings.lighting);
   EXPECT_FALSE(scene.settings.local_viewer);
+  EXPECT_FALSE(scene.settings.output.has_value());  // the output file decides: srgb for 8-bit, linear for float
   EXPECT_TRUE(scene.lights.empty());  // no invented lights in a scene file
   EXPECT_TRUE(scene.objects.empty());
 }
@@ -139,6 +140,24 @@ TEST(SceneJson, DisabledLightIsKeptButOff) {
   EXPECT_FLOAT_EQ(gl.spot_cutoff, 180.0f);
 }
 
+TEST(SceneJson, GlLightZeroTakesGlLight0sDefaults) {
+  const Scene scene = parse_scene_json(R"({"lights": [{"type": "gl", "index": 0}, {"type": "gl", "index": 5},
+      {"type": "gl", "index": 1, "diffuse": [0.5, 0.5, 0.5]}, {"type": "gl", "index": 7, "spot_exponent": 200}]})",
+                                       "s.json");
+  ASSERT_EQ(scene.lights.size(), 4u);
+  const auto& light0 = std::get<GlLight>(scene.lights[0].source);
+  EXPECT_EQ(light0.index, 0);
+  EXPECT_TRUE(near_vec(light0.diffuse, Vec3(1.0f)));   // GL_LIGHT0: diffuse and specular (1, 1, 1, 1)
+  EXPECT_TRUE(near_vec(light0.specular, Vec3(1.0f)));
+  EXPECT_TRUE(near_vec(light0.ambient, Vec3(0.0f)));
+  const auto& light5 = std::get<GlLight>(scene.lights[1].source);
+  EXPECT_TRUE(near_vec(light5.diffuse, Vec3(0.0f)));   // GL_LIGHT1..7: black
+  EXPECT_TRUE(near_vec(light5.specular, Vec3(0.0f)));
+  EXPECT_TRUE(near_vec(std::get<GlLight>(scene.lights[2].source).diffuse, Vec3(0.5f)));
+  // OpenGL refuses a spot exponent above 128; the scene accepts it (the gl model warns), as it does shininess.
+  EXPECT_FLOAT_EQ(std::get<GlLight>(scene.lights[3].source).spot_exponent, 200.0f);
+}
+
 TEST(SceneJson, EveryEnumNameIsAccepted) {
   const Scene scene = parse_scene_json(
       R"({"settings": {"lighting": "gl", "shading": "gouraud", "backend": "path", "cull": "back", "output": "linear",
@@ -153,6 +172,7 @@ TEST(SceneJson, EveryEnumNameIsAccepted) {
   EXPECT_FLOAT_EQ(scene.settings.exposure, -1.5f);
   EXPECT_EQ(scene.settings.width, 1);
   EXPECT_EQ(scene.settings.height, kMaxImageSide);
+  EXPECT_EQ(parse_scene_json(R"({"settings": {"lighting": "none"}})", "s.json").settings.lighting, LightingModel::none);
 }
 
 TEST(SceneJson, RotateIsGlRotate) {

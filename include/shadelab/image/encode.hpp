@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "shadelab/image/image.hpp"
 
@@ -14,7 +15,9 @@ enum class OutputEncoding {
 
 struct EncodeSettings {
   float exposure = 0.0f;  // photographic stops: values are scaled by 2^exposure
-  OutputEncoding encoding = OutputEncoding::srgb;
+  // Not given: the file decides — srgb for 8-bit formats (PNG, PPM), linear for float formats (PFM,
+  // EXR), as OpenEXR and every physically based renderer take them (write_image resolves it).
+  std::optional<OutputEncoding> encoding;
 };
 
 // sRGB opto-electronic transfer function for c in [0,1].
@@ -26,7 +29,8 @@ float srgb_to_linear(float c);
 // framebuffer.
 std::uint8_t quantize_8bit(float c);
 
-// Exposure and (for srgb) the transfer curve applied to every pixel; still float, not clamped.
+// Exposure and (for srgb) the transfer curve applied to every pixel; still float, not clamped. An
+// encoding left to the file is taken as srgb here (for display): resolve it first where a file is known.
 Image apply_encoding(const Image& linear, const EncodeSettings& settings);
 
 }  // namespace shadelab

@@ -18,9 +18,15 @@ enum class ImageFormat { png, ppm, pfm, exr };
 // The format of a path by its extension (case-insensitive); throws InputError for anything else.
 ImageFormat image_format_for(const std::string& path);
 
-// Encodes `linear` (exposure, then sRGB or linear as `settings` says) and writes it atomically.
-// Float formats (.pfm, .exr) keep values above 1; 8-bit formats clamp.
-void write_image(const std::string& path, const Image& linear, const EncodeSettings& settings = {});
+// The encoding a file of `format` is written with: `requested` where given, else the format's own —
+// srgb for the 8-bit formats (.png, .ppm), linear for the float formats (.pfm, .exr).
+OutputEncoding encoding_for(ImageFormat format, std::optional<OutputEncoding> requested);
+bool is_float_format(ImageFormat format);
+
+// Encodes `linear` (exposure, then sRGB or linear as `settings` and the format say) and writes it
+// atomically; returns the encoding written. Float formats (.pfm, .exr) keep values above 1; 8-bit
+// formats clamp.
+OutputEncoding write_image(const std::string& path, const Image& linear, const EncodeSettings& settings = {});
 
 // Reads a .png/.jpg (8- or 16-bit, values as stored, divided to [0,1], no transfer curve undone),
 // .ppm, or .pfm file. Throws InputError on failure.

@@ -13,4 +13,8 @@ Image render(const Scene& scene, const RenderSettings& settings);
 // Throws InputError when `settings` cannot be rendered (size out of range, a NaN, ...).
 void validate_settings(const RenderSettings& settings);
 
+// Throws InputError when the scene has nothing to draw: no object with a triangle (a scene file of {},
+// or of empty objects, is the same mistake as a model file without faces).
+void validate_scene(const Scene& scene);
+
 }  // namespace shadelab

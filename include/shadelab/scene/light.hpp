@@ -35,7 +35,10 @@ struct SpotLight {
 
 // An OpenGL 1.x light with exactly glLight's parameters (defaults of GL_LIGHT1..7).
 // `position` is given in world space: w = 0 directional (pointing toward the light), w != 0 positional.
+// `index` is the GL_LIGHTi it stands for, when a scene says so: GL_LIGHT0's defaults differ (diffuse and
+// specular 1), so a scene file's light with "index": 0 and no colours lights like glEnable(GL_LIGHT0).
 struct GlLight {
+  static constexpr int kOpenGlLights = 8;  // GL_MAX_LIGHTS in every OpenGL 1.x implementation of note
   Vec4 position{0.0f, 0.0f, 1.0f, 0.0f};
   Vec3 ambient{0.0f};
   Vec3 diffuse{0.0f};
@@ -44,6 +47,7 @@ struct GlLight {
   Vec3 spot_direction{0.0f, 0.0f, -1.0f};
   float spot_exponent = 0.0f;
   float spot_cutoff = 180.0f;  // degrees; 180 = no cone
+  int index = -1;  // 0..7, or -1 when not given (GL_LIGHT1..7's defaults)
 };
 
 struct Light {

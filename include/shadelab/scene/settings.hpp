@@ -11,7 +11,14 @@
 
 namespace shadelab {
 
-enum class LightingModel { lambert, phong, blinn_phong, gl };
+// `none` is OpenGL with GL_LIGHTING disabled: the material's diffuse colour (times the vertex colour and
+// the diffuse texel), unlit and clamped to [0,1].
+enum class LightingModel { lambert, phong, blinn_phong, gl, none };
+
+// The models that follow OpenGL to the letter (gl, and none): each lit colour clamped to [0,1], and flat
+// shading taking the colour of the provoking (last) vertex.
+constexpr bool is_opengl_model(LightingModel m) { return m == LightingModel::gl || m == LightingModel::none; }
+constexpr bool clamps_colour(LightingModel m) { return is_opengl_model(m); }
 enum class ShadingModel { flat, gouraud, phong };
 enum class Backend { raster, ray, path };
 enum class CullMode { none, back };
@@ -28,7 +35,9 @@ struct RenderSettings {
   bool two_sided = false;    // GL_LIGHT_MODEL_TWO_SIDE
   CullMode cull = CullMode::none;
   float exposure = 0.0f;
-  OutputEncoding output = OutputEncoding::srgb;
+  // "output": not given, the file decides (srgb for PNG/PPM, linear radiance for PFM/EXR); given, it
+  // applies to every format.
+  std::optional<OutputEncoding> output;
   int threads = 0;           // 0 = all cores
   // Shadows (off by default, as in OpenGL): shadow rays in the ray back end, shadow maps in the rasterizer.
   bool shadows = false;
@@ -43,6 +52,11 @@ struct RenderSettings {
   // anti-aliased edges (whose colour is then the covered part's, not premultiplied).
   bool transparent = false;
 };
+
+// How an image rendered with `settings` is written: its exposure and its output encoding.
+inline EncodeSettings encode_settings(const RenderSettings& settings) {
+  return EncodeSettings{settings.exposure, settings.output};
+}
 
 // The most samples per pixel `samples` may ask for (a 16 × 16 grid).
 inline constexpr int kMaxSamples = 256;

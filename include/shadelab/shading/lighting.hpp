@@ -18,11 +18,13 @@
 //   blinn-phong  S = max(N·H, 0)^n             (Blinn 1977)
 //   gl           S = max(N·H, 0)^n, and L clamped to [0,1]; V = eye-space +Z without the local viewer
 //                                              (OpenGL 2.1 §2.14.1)
+//   none         L = ρd, clamped to [0,1]: OpenGL with GL_LIGHTING disabled (the current colour, unlit)
 // with f = 1 where N·L > 0 and 0 elsewhere. So `gl` is `blinn-phong` with OpenGL's clamp and viewer
 // conventions, and a legacy OpenGL light (diffuse 1) gives the same picture under every model.
 #pragma once
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "shadelab/core/math.hpp"
@@ -145,5 +147,12 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 normal, const
                 std::span<const float> visibility = {});
 Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 normal, const SurfaceColours& colours,
                 std::span<const float> visibility = {});
+
+// What a user should hear once per render about the lights and materials under `settings.lighting`:
+//   gl: a shininess or a gl light's spot exponent above 128 (glMaterial and glLight refuse them with
+//       GL_INVALID_VALUE; rendered as given), and more than 8 enabled gl lights (OpenGL stops at 8);
+//   lambert, phong, blinn-phong: a material side that reflects more than it receives — a channel of
+//       ρa, ρd or ρs above 1, or ρd + ρs above 1 (each named, with its material).
+std::vector<std::string> lighting_warnings(const Scene& scene, const RenderSettings& settings);
 
 }  // namespace shadelab

@@ -83,7 +83,7 @@ SplitColour shade_split(const ShadingContext& context, Vec3 position, Vec3 norma
 // M·T + A (gl: clamped to [0,1]).
 inline Vec3 modulate(const ShadingContext& context, const SplitColour& split, Vec3 texel) {
   const Vec3 c = split.modulated * texel + split.added;
-  return context.model == LightingModel::gl ? glm::clamp(c, Vec3(0.0f), Vec3(1.0f)) : c;
+  return clamps_colour(context.model) ? glm::clamp(c, Vec3(0.0f), Vec3(1.0f)) : c;
 }
 // The material side's colours times a vertex colour (glColorMaterial(GL_AMBIENT_AND_DIFFUSE)).
 inline SurfaceColours with_vertex_colour(const SurfaceMaterial& m, Vec3 colour) {

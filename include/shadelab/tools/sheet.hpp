@@ -1,6 +1,7 @@
 // shadelab/tools/sheet.hpp — comparison sheets: one scene under several lighting and shading models.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "shadelab/image/image.hpp"
@@ -21,5 +22,9 @@ Image make_comparison_sheet(const Scene& scene, const RenderSettings& settings, 
 
 // Draws `text` with its top-left corner at (x, y), `scale` pixels per font unit, in `colour`.
 void draw_label(Image& image, int x, int y, const char* text, int scale, Vec3 colour);
+// The width in pixels of `text` drawn at `scale`.
+int label_width(const std::string& text, int scale);
+// `text`, or as much of it as fits `width` pixels at `scale` followed by "...".
+std::string fit_label(const std::string& text, int scale, int width);
 
 }  // namespace shadelab
