@@ -49,16 +49,17 @@ Mesh make_sphere(float radius, int segments_u, int segments_v) {
   const auto nu = static_cast<std::uint32_t>(segments_u), nv = static_cast<std::uint32_t>(segments_v);
   const double r = radius;
   Mesh mesh;
-  for (std::uint32_t i = 0; i < nu; ++i)
+  // Columns i = 0..U: column U is the seam, column 0's positions and normals (computed at u = 0,
+  // so they are bit-identical) with texture u = 1, so the texture wraps once without running back.
+  for (std::uint32_t i = 0; i <= nu; ++i)
     for (std::uint32_t j = 0; j <= nv; ++j) {
-      const double u = 2.0 * kPiD * i / nu, v = kPiD * j / nv - kPiD / 2.0;
+      const double u = 2.0 * kPiD * (i % nu) / nu, v = kPiD * j / nv - kPiD / 2.0;
       const DVec3 n = angular_normal(u, v);
       add_vertex(mesh, r * n, n, double(i) / nu, double(j) / nv);
     }
   for (std::uint32_t i = 0; i < nu; ++i)
     for (std::uint32_t j = 0; j < nv; ++j) {
-      const std::uint32_t i_next = (i + 1) % nu;
-      const std::uint32_t a = i * (nv + 1) + j, b = i_next * (nv + 1) + j, c = b + 1, d = a + 1;
+      const std::uint32_t a = i * (nv + 1) + j, b = (i + 1) * (nv + 1) + j, c = b + 1, d = a + 1;
       // At the poles one triangle of the quad collapses to a line: leave it out.
       if (j != nv - 1) add_triangle(mesh, a, d, c);
       if (j != 0) add_triangle(mesh, a, c, b);
@@ -95,17 +96,18 @@ Mesh make_torus(float major_radius, float minor_radius, int segments_u, int segm
   const auto nu = static_cast<std::uint32_t>(segments_u), nv = static_cast<std::uint32_t>(segments_v);
   const double big_r = major_radius, small_r = minor_radius;
   Mesh mesh;
-  for (std::uint32_t i = 0; i < nu; ++i)
-    for (std::uint32_t j = 0; j < nv; ++j) {
-      const double u = 2.0 * kPiD * i / nu, v = 2.0 * kPiD * j / nv;
+  // (U+1)·(V+1) vertices: column U and row V are the seams, computed at u = 0 and v = 0 exactly
+  // (the same positions and normals as column 0 and row 0) with texture u = 1 and v = 1.
+  for (std::uint32_t i = 0; i <= nu; ++i)
+    for (std::uint32_t j = 0; j <= nv; ++j) {
+      const double u = 2.0 * kPiD * (i % nu) / nu, v = 2.0 * kPiD * (j % nv) / nv;
       const double ring = big_r + small_r * std::cos(v);
       add_vertex(mesh, {ring * std::cos(u), small_r * std::sin(v), ring * std::sin(u)}, angular_normal(u, v),
                  double(i) / nu, double(j) / nv);
     }
   for (std::uint32_t i = 0; i < nu; ++i)
     for (std::uint32_t j = 0; j < nv; ++j) {
-      const std::uint32_t i_next = (i + 1) % nu, j_next = (j + 1) % nv;
-      const std::uint32_t a = i * nv + j, b = i_next * nv + j, c = i_next * nv + j_next, d = i * nv + j_next;
+      const std::uint32_t a = i * (nv + 1) + j, b = (i + 1) * (nv + 1) + j, c = b + 1, d = a + 1;
       add_triangle(mesh, a, d, c);
       add_triangle(mesh, a, c, b);
     }

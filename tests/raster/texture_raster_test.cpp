@@ -133,6 +133,14 @@ TEST(TextureRaster, VertexColoursAndDiffuseMapsModulateDiffuseUnderEveryShadingM
     }
 }
 
+TEST(TextureRaster, ACheckerTextureWrapsTheSphereWithoutAStripAtTheSeam) {
+  const std::filesystem::path dir = test::output_dir();
+  const Scene s = seam_checker_scene(dir);
+  const Image image = render_raster(s, s.settings, load_textures(s, {TextureFilter::nearest, {}}));
+  write_image((dir / "seam.png").string(), image);
+  expect_no_seam_strip(image);
+}
+
 TEST(TextureRaster, TrilinearFilteringRemovesTheMoireOfUnfilteredSampling) {
   const MoireFigures f = measure_moire(
       [](const Scene& s, const RenderSettings& settings, TextureFilter filter) {

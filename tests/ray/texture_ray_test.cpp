@@ -67,6 +67,14 @@ TEST(TextureRay, RayDifferentialsGiveTheExactFootprintOfAPlane) {
   EXPECT_NEAR(centre.duv_dy.y, texel, 1e-6f);
 }
 
+TEST(TextureRay, ACheckerTextureWrapsTheSphereWithoutAStripAtTheSeam) {
+  const std::filesystem::path dir = test::output_dir();
+  const Scene s = seam_checker_scene(dir);
+  const Image image = render_ray(s, s.settings, load_textures(s, {TextureFilter::nearest, {}}));
+  write_image((dir / "seam.png").string(), image);
+  expect_no_seam_strip(image);
+}
+
 TEST(TextureRay, TrilinearWithRayDifferentialsRemovesTheMoire) {
   const MoireFigures f = measure_moire(
       [](const Scene& s, const RenderSettings& settings, TextureFilter filter) {

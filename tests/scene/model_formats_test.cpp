@@ -44,7 +44,10 @@ TEST(CreaseNormals, CubeCornersSplitIntoThreeNormals) {
 
 TEST(CreaseNormals, FineSphereStaysSmooth) {
   Mesh sphere = make_sphere(1.0f, 64, 32);
-  const std::size_t vertices = sphere.vertex_count();
+  // The vertices a triangle uses (the seam column's south pole and column 0's north pole are used
+  // by none: their pole triangles collapse).
+  const std::size_t vertices = std::set<std::uint32_t>(sphere.indices.begin(), sphere.indices.end()).size();
+  EXPECT_EQ(vertices, sphere.vertex_count() - 2);
   sphere.normals.clear();
   compute_crease_normals(sphere);
   EXPECT_EQ(sphere.vertex_count(), vertices) << "no vertex of a fine sphere is split";

@@ -91,7 +91,7 @@ TEST(SceneJson, FullExampleOfTheFormatLandsInEveryField) {
   const Mat4 expected_rotation = rotate(90.0f, Vec3(0, 1, 0));
   for (int c = 0; c < 4; ++c) EXPECT_TRUE(near_vec(Vec3(scene.objects[0].transform[c]), Vec3(expected_rotation[c])));
   const Mesh& sphere = scene.meshes[scene.objects[1].mesh];
-  EXPECT_EQ(sphere.vertex_count(), 64u * 33u);
+  EXPECT_EQ(sphere.vertex_count(), 65u * 33u);  // (U+1)(V+1): column U is the seam
   EXPECT_EQ(scene.objects[1].transform, Mat4(1.0f));
   const Mesh& plane = scene.meshes[scene.objects[2].mesh];
   EXPECT_EQ(plane.vertex_count(), 4u);
@@ -122,7 +122,7 @@ TEST(SceneJson, ObjectWithoutMaterialGetsOpenGlDefaults) {
   EXPECT_FLOAT_EQ(m.shininess, 0.0f);
   EXPECT_EQ(scene.meshes[scene.objects[0].mesh].vertex_count(), 24u);          // cube, size 2
   EXPECT_TRUE(near_vec(scene.meshes[scene.objects[0].mesh].positions[0], Vec3(1, -1, 1)));
-  EXPECT_EQ(scene.meshes[scene.objects[1].mesh].vertex_count(), 32u * 17u);    // sphere [32, 16]
+  EXPECT_EQ(scene.meshes[scene.objects[1].mesh].vertex_count(), 33u * 17u);    // sphere [32, 16], with its seam
 }
 
 TEST(SceneJson, DisabledLightIsKeptButOff) {
@@ -188,14 +188,14 @@ TEST(SceneJson, PrimitiveParametersReachTheMesh) {
                                        "s.json");
   ASSERT_EQ(scene.objects.size(), 4u);
   const Mesh& sphere = scene.meshes[scene.objects[0].mesh];
-  EXPECT_EQ(sphere.vertex_count(), 8u * 5u);
+  EXPECT_EQ(sphere.vertex_count(), 9u * 5u);
   EXPECT_TRUE(near_vec(sphere.positions[0], Vec3(0, -2.5f, 0), 1e-6f));
   const Mesh& plane = scene.meshes[scene.objects[1].mesh];
   EXPECT_EQ(plane.vertex_count(), 3u * 4u);
   EXPECT_TRUE(near_vec(plane.positions.back(), Vec3(2, 0, 3)));
   EXPECT_TRUE(near_vec(scene.meshes[scene.objects[2].mesh].positions[0], Vec3(0.25f, -0.25f, 0.25f)));
   const Mesh& torus = scene.meshes[scene.objects[3].mesh];
-  EXPECT_EQ(torus.vertex_count(), 30u);
+  EXPECT_EQ(torus.vertex_count(), 7u * 6u);  // (U+1)(V+1): the two seams
   EXPECT_TRUE(near_vec(torus.positions[0], Vec3(2.5f, 0, 0)));
 }
 

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "shadelab/core/transform.hpp"
 #include "shadelab/image/io.hpp"
@@ -192,6 +195,59 @@ MoireFigures measure_moire(Render render, const std::filesystem::path& dir) {
   write_image((dir / "trilinear.png").string(), trilinear);
   write_image((dir / "reference.png").string(), reference);
   return f;
+}
+
+// A unit sphere (segments [16, 8]) wearing a 16 × 16 checkerboard, seen by an orthographic camera on
+// the +X axis: the texture seam (u = 0, toward +X) runs down the middle of the picture, and one check
+// spans one column of triangles. Lit along the view, no ambient, linear output.
+inline constexpr int kSeamImageSize = 128;
+inline Scene seam_checker_scene(const std::filesystem::path& dir) {
+  Scene s = top_view_scene(kSeamImageSize, Vec3(-1.0f, 0.0f, 0.0f));
+  s.camera.eye = Vec3(5.0f, 0.0f, 0.0f);
+  s.camera.up = Vec3(0.0f, 1.0f, 0.0f);
+  s.camera.height = 2.4f;
+  s.materials[0].front.diffuse = Vec3(1.0f);
+  s.materials[0].front.diffuse_map = write_checker(dir, 16, 4);
+  s.materials[0].back = s.materials[0].front;
+  s.meshes[0] = make_sphere(1.0f, 16, 8);
+  return s;
+}
+
+// The screen widths, in pixels, of the checks that one picture row a little above the equator
+// crosses within 0.75 of the radius of the seam (where foreshortening changes a check's width by less
+// than 1.2×): runs of bright or dark pixels, less the two the window cuts.
+inline std::vector<int> seam_check_widths(const Image& image) {
+  const int row = kSeamImageSize / 2 - 6;  // latitude ≈ 6°: inside one row of checks (11.25° tall)
+  const float pixels_per_unit = kSeamImageSize / 2.4f;
+  const int half_window = static_cast<int>(0.75f * pixels_per_unit);
+  float brightest = 0.0f;
+  for (int x = 0; x < image.width; ++x) brightest = std::max(brightest, image.at(x, row).r);
+  std::vector<int> widths;
+  bool bright = false;
+  for (int x = kSeamImageSize / 2 - half_window; x < kSeamImageSize / 2 + half_window; ++x) {
+    const bool b = image.at(x, row).r > 0.5f * brightest;
+    if (widths.empty() || b != bright) widths.push_back(0);
+    bright = b;
+    ++widths.back();
+  }
+  if (widths.size() >= 2) widths = std::vector<int>(widths.begin() + 1, widths.end() - 1);
+  return widths;
+}
+
+// The checks beside the seam are as wide on screen as their neighbours, within 2×: the last column of
+// triangles does not squeeze the whole texture into a strip.
+inline void expect_no_seam_strip(const Image& image) {
+  const std::vector<int> widths = seam_check_widths(image);
+  std::string listed;
+  for (int w : widths) {
+    listed += ' ';  // appended apart: GCC 12's -Wrestrict misfires on " " + std::string&&
+    listed += std::to_string(w);
+  }
+  ASSERT_GE(widths.size(), 4u) << "check widths:" << listed;
+  for (std::size_t k = 1; k < widths.size(); ++k) {
+    EXPECT_LE(widths[k], 2 * widths[k - 1]) << "check widths:" << listed;
+    EXPECT_LE(widths[k - 1], 2 * widths[k]) << "check widths:" << listed;
+  }
 }
 
 }  // namespace shadelab::texture_test
