@@ -230,15 +230,42 @@ void scale_light(Light& light, float k) {
   }, light.source);
 }
 
+// The rig's orthonormal frame: `back` from the model's centre toward the eye, `right` the picture's
+// right made perpendicular to it (Gram–Schmidt: r − (r·b)b), `up` = back × right. Taking the
+// picture's right rather than +Y × back keeps the frame defined when the camera looks straight
+// down or up (there +Y × back vanishes); elsewhere the two agree to within the framing's off-centre
+// shift, since the picture's right is horizontal.
+struct RigFrame {
+  DVec3 right, up, back;
+};
+
+RigFrame rig_frame(const Camera& camera, DVec3 center) {
+  const DVec3 eye(camera.eye), forward = DVec3(camera.target) - eye;
+  RigFrame f;
+  f.back = eye - center;
+  if (!(glm::length(f.back) > 0.0)) f.back = -forward;  // the eye at the centre: behind the camera
+  if (!(glm::length(f.back) > 0.0)) f.back = DVec3(0.0, 0.0, 1.0);
+  f.back = glm::normalize(f.back);
+  // Candidates for the right axis, best first: the picture's right, then +Y × back, then +X × back.
+  for (const DVec3& r : {glm::cross(forward, DVec3(camera.up)), glm::cross(DVec3(0.0, 1.0, 0.0), f.back),
+                         glm::cross(DVec3(1.0, 0.0, 0.0), f.back)}) {
+    const DVec3 perpendicular = r - glm::dot(r, f.back) * f.back;
+    if (glm::length(perpendicular) > 1e-6 * glm::length(r)) {
+      f.right = glm::normalize(perpendicular);
+      break;
+    }
+  }
+  f.up = glm::cross(f.back, f.right);
+  return f;
+}
+
 void add_default_rig(Scene& scene, const Sphere& sphere) {
   // A three-point rig in the camera's frame: a warm key above-left of the camera, a cool dim fill
   // from the right, a rim from behind to separate the silhouette. Powers scale with distance², so
   // the exposure is the same for a model in millimetres or in kilometres.
   const double radius = sphere.radius > 0.0 ? sphere.radius : 1.0;
-  const DVec3 eye(scene.camera.eye), center = sphere.center;
-  const DVec3 back = glm::normalize(eye - center);
-  const DVec3 right = glm::normalize(glm::cross(DVec3(0.0, 1.0, 0.0), back));
-  const DVec3 up = glm::cross(back, right);
+  const RigFrame frame = rig_frame(scene.camera, sphere.center);
+  const DVec3 center = sphere.center, right = frame.right, up = frame.up, back = frame.back;
   const double d = 3.0 * radius;
   auto at = [&](double r, double u, double b) { return center + d * glm::normalize(r * right + u * up + b * back); };
   scene.lights.push_back(Light{rig_light(at(-0.7, 0.8, 0.9), center, 0.75, Vec3(1.0f, 0.96f, 0.9f))});

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -141,6 +142,31 @@ TEST(Thumbnail, BadViewFlagsFailWithOneLine) {
   // A perfect square works, and the views re-frame built-in scenes too.
   EXPECT_EQ(run_shadelab(base + "-q --width 32 --height 24 --samples 4").exit_code, 0);
   EXPECT_EQ(run_shadelab("render spheres -q --width 32 --height 24 --view left -o " + quote(out.string())).exit_code, 0);
+}
+
+// The default light rig lights a model seen from any side, straight down and straight up included,
+// for a model away from the Y axis (where a rig built on +Y × back used to vanish and go dark).
+TEST(Thumbnail, DefaultLightsLightEveryViewOfAnOffCentreModel) {
+  const fs::path dir = shadelab::test::output_dir();
+  shadelab::Mesh cube = shadelab::make_cube(2.0f);
+  for (shadelab::Vec3& p : cube.positions) p += shadelab::Vec3(3.0f, 1.0f, -2.0f);
+  const fs::path model = dir / "off_centre_cube.obj";
+  shadelab::test::write_file(model, shadelab::test::to_obj(cube));
+  const fs::path out = dir / "view.pfm";
+  for (const std::string flags :
+       {"--view front", "--view back", "--view left", "--view right", "--view top", "--view bottom", "--view iso",
+        "--elevation 90", "--elevation -90", "--azimuth 120 --elevation 90", "--azimuth -45 --elevation -90",
+        "--view top --ortho", "--view top --backend ray"}) {
+    SCOPED_TRACE(flags);
+    const auto r = run_shadelab("render " + quote(model.string()) + " -q --width 33 --height 33 --ambient 0 0 0 " +
+                                flags + " -o " + quote(out.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Image image = shadelab::read_image(out.string());
+    for (const shadelab::Vec3& c : image.pixels) ASSERT_TRUE(std::isfinite(c.x + c.y + c.z));
+    // The picture's centre is the middle of the face turned to the camera: lit by the key light.
+    const shadelab::Vec3 centre = image.at(16, 16);
+    EXPECT_GT(std::max({centre.x, centre.y, centre.z}), 0.1f) << centre.x << " " << centre.y << " " << centre.z;
+  }
 }
 
 // A glTF of the cube primitive with one camera node; `camera_json` is the glTF camera object.
