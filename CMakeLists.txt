@@ -74,5 +74,5 @@ include(cmake/ShadelabInstall.cmake)
 # A user's own shaders in the pipeline (the README's example, kept compiling).
 add_executable(lecture_shader examples/lecture_shader.cpp)
 set_target_properties(lecture_shader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/examples)
-target_link_libraries(lecture_shader PRIVATE shadelab)
+target_link_libraries(lecture_shader PRIVATE shadelab CLI11::CLI11)
 shadelab_warnings(lecture_shader)

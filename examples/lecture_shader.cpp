@@ -6,7 +6,12 @@
 // (diffuse quantised to three bands, a hard highlight) to show that the stage is really the user's.
 //
 //   build/examples/lecture_shader out.png
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
+#include <string>
+
+#include "shadelab/core/error.hpp"
 
 #include "shadelab/core/transform.hpp"
 #include "shadelab/image/io.hpp"
@@ -44,8 +49,9 @@ struct LectureShader {
   }
 };
 
-int main(int argc, char** argv) {
-  const std::string output = argc > 1 ? argv[1] : "lecture_shader.png";
+// Renders the showcase through LectureShader into `output`.
+void render_lecture_shader(const std::string& output) {
+  image_format_for(output);  // a file name the writer would refuse fails before the render
   const Scene scene = make_builtin_scene("showcase");
   const int width = 640, height = 480;
   RenderTarget target(width, height, scene.settings.background);
@@ -57,5 +63,32 @@ int main(int argc, char** argv) {
     draw(shader, view_of(scene.meshes[object.mesh]), target);
   }
   write_image(output, target.colour);
+}
+
+// The arguments are handled as the shadelab command handles its own: --help prints the usage and
+// exits 0; a mistake (an unknown flag, a second file, a file the image writer refuses) is one line
+// and exit code 2.
+int main(int argc, char** argv) {
+  CLI::App app{"lecture_shader — the lecture's vertex and pixel shader pair, made into a cel shader,\n"
+               "renders the showcase scene through the shadelab rasterizer."};
+  std::string output = "lecture_shader.png";
+  app.add_option("output", output, "output image: .png, .ppm, .pfm or .exr (default: lecture_shader.png)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "lecture_shader: %s (see lecture_shader --help)\n", e.what());
+    return 2;
+  }
+  try {
+    render_lecture_shader(output);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "lecture_shader: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lecture_shader: internal error: %s\n", e.what());
+    return 1;
+  }
   std::printf("wrote %s\n", output.c_str());
 }

@@ -23,7 +23,9 @@ foreach(module core image scene shading raster ray render cli tools)
   endif()
 endforeach()
 if(TARGET shadelab_tests_cli)
-  add_dependencies(shadelab_tests_cli shadelab_cli)  # the CLI tests run the real binary
+  # The CLI tests run the real binaries: the shadelab command and the example programs.
+  add_dependencies(shadelab_tests_cli shadelab_cli lecture_shader)
+  target_compile_definitions(shadelab_tests_cli PRIVATE SHADELAB_LECTURE_SHADER="$<TARGET_FILE:lecture_shader>")
 endif()
 
 # Debian's assimp-testmodels corpus through the real binary, one process per file under `timeout`

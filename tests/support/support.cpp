@@ -31,8 +31,10 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-CommandResult run_shadelab(const std::string& arguments) {
-  const std::string command = quote(SHADELAB_BINARY) + " " + arguments + " 2>&1 </dev/null";
+CommandResult run_shadelab(const std::string& arguments) { return run_program(SHADELAB_BINARY, arguments); }
+
+CommandResult run_program(const std::string& binary, const std::string& arguments) {
+  const std::string command = quote(binary) + " " + arguments + " 2>&1 </dev/null";
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;

@@ -23,6 +23,8 @@ struct CommandResult {
 };
 // Runs the shadelab binary with `arguments` (a shell-quoted string), capturing its output.
 CommandResult run_shadelab(const std::string& arguments);
+// Runs any program the project builds the same way.
+CommandResult run_program(const std::string& binary, const std::string& arguments);
 // A failed command as a user must see it: exit code 2, exactly one line of output, and that line
 // mentions `needle` (a flag, a file, a JSON path).
 void expect_clean_failure(const CommandResult& result, const std::string& needle);
