@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/transform.hpp"
 #include "shadelab/image/io.hpp"
 #include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/render/render.hpp"
@@ -92,6 +93,17 @@ std::optional<ViewDirection> view_direction(const ViewOptions& view) {
   return ViewDirection{view.azimuth.value_or(kThreeQuarterView.azimuth), view.elevation.value_or(kThreeQuarterView.elevation)};
 }
 
+namespace {
+
+// --up's value ("y" or "z", checked by the parser) as an axis.
+std::optional<UpAxis> up_axis(const std::optional<std::string>& up) {
+  if (!up) return std::nullopt;
+  if (auto axis = up_axis_named(*up)) return axis;
+  throw InputError({}, "--up", fmt::format("'{}' is not an axis; expected y or z", *up));
+}
+
+}  // namespace
+
 Scene load_viewed_scene(const std::string& name, const ViewOptions& view, const SettingsOverrides& overrides) {
   const std::optional<ViewDirection> direction = view_direction(view);
   const bool model = !is_builtin_scene(name) && is_model_file(name);
@@ -113,8 +125,11 @@ Scene load_viewed_scene(const std::string& name, const ViewOptions& view, const 
     framing.projection = view.orthographic ? Projection::orthographic : Projection::perspective;
     framing.aspect = aspect_of(RenderSettings{});
     framing.camera_from_file = view.camera_from_file;
+    framing.up = up_axis(view.up);
     scene = scene_from_model(name, framing);
   } else {
+    if (view.up)
+      throw InputError(name, "--up", "applies to a model file; in a scene file, give \"up\" on each mesh object");
     scene = load_any(name);
     if (direction) {
       if (view.orthographic) scene.camera.projection_type = Projection::orthographic;
@@ -255,12 +270,15 @@ std::string vec3_text(Vec3 v) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", v
 
 }  // namespace
 
-int info_command(const std::string& path) {
+int info_command(const std::string& path, const std::optional<std::string>& up) {
+  const std::optional<UpAxis> chosen = up_axis(up);
   const ModelData model = load_model(path);
-  const ModelStats s = model_stats(model);
+  const ModelStats s = model_stats(model, chosen);
+  const Mat4 turn = up_axis_turn(model_up_axis(model, chosen));
   std::string out = fmt::format("{}\n", path);
   out += fmt::format("meshes:    {}\ntriangles: {}\nvertices:  {}\nmaterials: {}\ntextures:  {}\nlights:    {}\ncameras:   {}\n",
                      s.meshes, s.triangles, s.vertices, s.materials, s.textures, s.lights, s.cameras);
+  out += fmt::format("up:        the file's +{}, shown as +Y\n", model_up_axis(model, chosen) == UpAxis::z ? "Z" : "Y");
   out += fmt::format("bounds:    min {} max {} size {}\n", vec3_text(s.bounds.min), vec3_text(s.bounds.max),
                      vec3_text(s.bounds.extent()));
   for (std::size_t i = 0; i < model.meshes.size(); ++i) {
@@ -272,7 +290,7 @@ int info_command(const std::string& path) {
   for (const std::string& t : model.textures) out += fmt::format("texture: {}\n", t);
   for (const ModelCamera& c : model.cameras)
     out += fmt::format("camera: \"{}\" ({}) at {} looking at {}\n", c.name, c.camera.orthographic() ? "orthographic" : "perspective",
-                       vec3_text(c.camera.eye), vec3_text(c.camera.target));
+                       vec3_text(transform_point(turn, c.camera.eye)), vec3_text(transform_point(turn, c.camera.target)));
   out += fmt::format("warnings:  {}\n", model.warnings.size());
   for (const std::string& w : model.warnings) out += fmt::format("warning: {}\n", w);
   std::fputs(out.c_str(), stdout);

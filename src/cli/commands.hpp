@@ -42,6 +42,7 @@ struct ViewOptions {
   std::optional<std::string> view;         // front, back, left, right, top, bottom, iso (framing.hpp)
   std::optional<double> azimuth, elevation;  // degrees; either alone keeps the other's default
   bool camera_from_file = false;           // a model file's first camera
+  std::optional<std::string> up;           // a model file's up axis, "y" or "z" (default: the format's)
 };
 // The direction `view` asks to frame from, if any; throws InputError for an unknown name or for
 // --view together with --azimuth/--elevation.
@@ -82,7 +83,8 @@ struct BenchOptions {
 int bench_command(const BenchOptions& options);
 
 // `shadelab info FILE`: what a model file holds (counts, world bounds, per-mesh lines, warnings).
-int info_command(const std::string& path);
+// `up` ("y" or "z") is the file's up axis, as for render (default: the format's).
+int info_command(const std::string& path, const std::optional<std::string>& up = std::nullopt);
 
 // Runs `body`, turning InputError into one line "shadelab COMMAND: <message>" and exit code 2.
 template <class Body>

@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
       ->check(kFinite & CLI::PositiveNumber);
   optional_option(*render_cmd, "--view", render.view.view,
                   "frame the model from front (+Z), back, left, right (+X), top (+Y), bottom or iso");
+  optional_option(*render_cmd, "--up", render.view.up,
+                  "a model file's up axis, y or z (default: z for STL, y for every other format)")
+      ->check(CLI::IsMember({"y", "z"}));
   optional_option(*render_cmd, "--azimuth", render.view.azimuth,
                   "frame the model from this azimuth, degrees around +Y from +Z toward +X (default 35)")
       ->check(kFinite);
@@ -138,6 +141,9 @@ int main(int argc, char** argv) {
   std::string info_file;
   CLI::App* info_cmd = app.add_subcommand("info", "print what a model file holds: meshes, triangles, materials, bounds, warnings");
   info_cmd->add_option("file", info_file, "a model file: .obj, .gltf, .glb, .stl or .ply")->required();
+  std::optional<std::string> info_up;
+  optional_option(*info_cmd, "--up", info_up, "the file's up axis, y or z, as for render (default: z for STL, y otherwise)")
+      ->check(CLI::IsMember({"y", "z"}));
 
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
@@ -163,6 +169,6 @@ int main(int argc, char** argv) {
   if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
   if (bench_cmd->parsed()) return guarded("bench", [&] { return bench_command(bench); });
-  if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file); });
+  if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file, info_up); });
   return guarded("scenes", [] { return scenes_command(); });
 }

@@ -273,6 +273,24 @@ void add_default_rig(Scene& scene, const Sphere& sphere) {
   scene.lights.push_back(Light{rig_light(at(0.3, 0.9, -1.0), center, 0.45, Vec3(1.0f))});
 }
 
+// A light turned with its model by the rotation `turn` (positions and directions alike).
+void turn_light(Light& light, const Mat4& turn) {
+  std::visit([&turn](auto& s) {
+    using T = std::decay_t<decltype(s)>;
+    if constexpr (std::is_same_v<T, PointLight>) {
+      s.position = transform_point(turn, s.position);
+    } else if constexpr (std::is_same_v<T, SpotLight>) {
+      s.position = transform_point(turn, s.position);
+      s.direction = transform_direction(turn, s.direction);
+    } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+      s.direction = transform_direction(turn, s.direction);
+    } else if constexpr (std::is_same_v<T, GlLight>) {
+      s.position = turn * s.position;
+      s.spot_direction = transform_direction(turn, s.spot_direction);
+    }
+  }, light.source);
+}
+
 }  // namespace
 
 void light_model_scene(Scene& scene, std::vector<Light> file_lights) {
@@ -307,7 +325,8 @@ Scene scene_from_model(const std::string& path, const ModelFraming& framing) {
   scene.warnings = std::move(model.warnings);
   adopt_model_materials(scene, model, path);
   scene.settings.two_sided = model.two_sided;
-  const Mat4 placement = model.z_up ? rotate(-90.0f, Vec3(1.0f, 0.0f, 0.0f)) : Mat4(1.0f);  // +Z up -> +Y up
+  const Mat4 placement = up_axis_turn(model_up_axis(model, framing.up));  // the file's up -> our +Y
+  for (Light& light : model.lights) turn_light(light, placement);
   for (std::size_t i = 0; i < model.meshes.size(); ++i) {
     scene.objects.push_back(Object{static_cast<std::uint32_t>(scene.meshes.size()), model.mesh_materials[i], placement});
     scene.meshes.push_back(std::move(model.meshes[i]));

@@ -85,6 +85,7 @@ const SceneParse::LoadedModel& load_mesh_file(const JsonNode& node, SceneParse& 
 
   ModelData model = load_model(path);
   SceneParse::LoadedModel loaded;
+  loaded.z_up = model.z_up;
   const std::uint32_t first_material = adopt_model_materials(parse.scene, model, path);
   for (std::size_t i = 0; i < model.meshes.size(); ++i) {
     loaded.meshes.push_back(static_cast<std::uint32_t>(parse.scene.meshes.size()));
@@ -136,7 +137,7 @@ void parse_objects(const JsonNode& node, SceneParse& parse) {
 
     std::optional<std::uint32_t> material;
     Mat4 transform(1.0f);
-    if (is_mesh) object.expect_object({"mesh", "material", "transform"}, "a mesh object");
+    if (is_mesh) object.expect_object({"mesh", "material", "transform", "up"}, "a mesh object");
     // The primitive's own keys are checked by parse_primitive.
     if (auto v = object.find("material")) material = named_material(*v, parse);
     if (auto v = object.find("transform")) transform = parse_transform(*v);
@@ -148,8 +149,12 @@ void parse_objects(const JsonNode& node, SceneParse& parse) {
       parse.scene.meshes.push_back(std::move(mesh));
       continue;
     }
-    // A mesh file keeps its own materials unless the object names one.
+    // A mesh file keeps its own materials unless the object names one, and is turned so that its up
+    // axis (the format's, or "up") becomes +Y before the transform: P′ = T·R·S·turn·P.
     const SceneParse::LoadedModel& model = load_mesh_file(object.at("mesh"), parse);
+    std::optional<UpAxis> up;
+    if (auto v = object.find("up")) up = up_axis_named(v->one_of({"y", "z"}));
+    transform = transform * up_axis_turn(up.value_or(model.z_up ? UpAxis::z : UpAxis::y));
     for (std::size_t i = 0; i < model.meshes.size(); ++i)
       parse.scene.objects.push_back(Object{model.meshes[i], material ? *material : model.materials[i], transform});
   }

@@ -27,6 +27,7 @@ struct SceneParse {
   struct LoadedModel {
     std::vector<std::uint32_t> meshes;
     std::vector<std::uint32_t> materials;  // per mesh
+    bool z_up = false;                     // the file's own up axis is +Z (ModelData::z_up)
   };
   std::map<std::string, LoadedModel> models;
 };

@@ -4,6 +4,8 @@
 
 #include <fstream>
 
+#include "scene/model_writers.hpp"
+#include "shadelab/scene/primitives.hpp"
 #include "support/support.hpp"
 
 namespace {
@@ -25,6 +27,26 @@ TEST(Info, PrintsCountsAndBounds) {
   EXPECT_TRUE(has(r.output, "cameras:   0\n")) << r.output;
   EXPECT_TRUE(has(r.output, "bounds:    min (-1, -1, -1) max (1, 1, 1) size (2, 2, 2)")) << r.output;
   EXPECT_TRUE(has(r.output, "warnings:  0\n")) << r.output;
+}
+
+// Bounds by the renderer's rule: an STL file is +Z up and turned to +Y up, (x, y, z) → (x, z, −y);
+// --up overrides it for any format.
+TEST(Info, BoundsFollowTheUpAxisRule) {
+  const fs::path dir = shadelab::test::output_dir();
+  shadelab::Mesh box = shadelab::make_cube(1.0f);
+  for (shadelab::Vec3& p : box.positions) p = (p + shadelab::Vec3(0.5f)) * shadelab::Vec3(1.0f, 2.0f, 3.0f);
+  shadelab::test::write_file(dir / "box.stl", shadelab::test::to_stl_binary(box));
+  shadelab::test::write_file(dir / "box.obj", shadelab::test::to_obj(box));
+  const std::string turned = "bounds:    min (0, 0, -2) max (1, 3, 0) size (1, 3, 2)\n";
+  const std::string as_written = "bounds:    min (0, 0, 0) max (1, 2, 3) size (1, 2, 3)\n";
+  const auto stl = run_shadelab("info " + quote((dir / "box.stl").string()));
+  ASSERT_EQ(stl.exit_code, 0) << stl.output;
+  EXPECT_TRUE(has(stl.output, turned)) << stl.output;
+  EXPECT_TRUE(has(stl.output, "up:        the file's +Z, shown as +Y\n")) << stl.output;
+  EXPECT_TRUE(has(run_shadelab("info --up y " + quote((dir / "box.stl").string())).output, as_written));
+  EXPECT_TRUE(has(run_shadelab("info " + quote((dir / "box.obj").string())).output, as_written));
+  EXPECT_TRUE(has(run_shadelab("info " + quote((dir / "box.obj").string()) + " --up z").output, turned));
+  shadelab::test::expect_clean_failure(run_shadelab("info --up q " + quote((dir / "box.obj").string())), "--up");
 }
 
 TEST(Info, ListsWarnings) {

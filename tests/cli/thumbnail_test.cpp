@@ -169,6 +169,38 @@ TEST(Thumbnail, DefaultLightsLightEveryViewOfAnOffCentreModel) {
   }
 }
 
+// A box 1 along x, 2 along y and 3 along z, as a binary STL (or OBJ) file.
+fs::path write_box_1_2_3(const fs::path& dir, const std::string& name) {
+  shadelab::Mesh box = shadelab::make_cube(1.0f);
+  for (shadelab::Vec3& p : box.positions) p *= shadelab::Vec3(1.0f, 2.0f, 3.0f);
+  const fs::path p = dir / name;
+  shadelab::test::write_file(p, name.ends_with(".stl") ? shadelab::test::to_stl_binary(box) : shadelab::test::to_obj(box));
+  return p;
+}
+
+// Seen from the front through an orthographic camera, the model's width over its height in pixels.
+double front_aspect(const fs::path& model, const std::string& flags, const fs::path& out) {
+  const Coverage c = coverage_of(render_png(model, "--view front --ortho " + flags, out));
+  return c.rows > 0 ? double(c.columns) / c.rows : 0.0;
+}
+
+TEST(Thumbnail, UpAxisOfAModelFile) {
+  const fs::path dir = shadelab::test::output_dir();
+  const fs::path stl = write_box_1_2_3(dir, "box.stl"), obj = write_box_1_2_3(dir, "box.obj");
+  // An STL file is +Z up: from the front, the box is 1 wide and 3 (its z) tall; --up y keeps the
+  // file's +Y up (1 × 2). Any other format is +Y up unless --up z says otherwise.
+  EXPECT_NEAR(front_aspect(stl, "", dir / "stl.png"), 1.0 / 3.0, 0.05);
+  EXPECT_NEAR(front_aspect(stl, "--up z", dir / "stl_z.png"), 1.0 / 3.0, 0.05);
+  EXPECT_NEAR(front_aspect(stl, "--up y", dir / "stl_y.png"), 1.0 / 2.0, 0.05);
+  EXPECT_NEAR(front_aspect(obj, "", dir / "obj.png"), 1.0 / 2.0, 0.05);
+  EXPECT_NEAR(front_aspect(obj, "--up z", dir / "obj_z.png"), 1.0 / 3.0, 0.05);
+
+  const fs::path out = dir / "x.png";
+  expect_clean_failure(run_shadelab("render " + quote(stl.string()) + " --up x -o " + quote(out.string())), "--up");
+  expect_clean_failure(run_shadelab("render showcase --up z -o " + quote(out.string())), "--up: applies to a model file");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // A glTF of the cube primitive with one camera node; `camera_json` is the glTF camera object.
 fs::path write_gltf_with_camera(const fs::path& dir, const std::string& name, const std::string& camera_json,
                                 const std::string& translation) {

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shadelab/image/image.hpp"
@@ -40,21 +41,33 @@ struct ModelData {
   std::vector<std::string> textures;
   std::vector<Image> embedded_textures;
   bool two_sided = false;  // some material asks to be lit on both sides (glTF doubleSided)
-  // The file's +Z is up (STL, as CAD and 3D-printing tools write it); scene_from_model turns the model
-  // so that +Z becomes our +Y. The meshes themselves stay in the file's coordinates.
+  // The file's +Z is up (STL, as CAD and 3D-printing tools write it): its default up axis (UpAxis
+  // below). The meshes themselves stay in the file's coordinates.
   bool z_up = false;
   std::vector<std::string> warnings;
 };
 ModelData load_model(const std::string& path);
+
+// Which of a model file's axes is up. One rule wherever a model file is used (render, sheet, a scene
+// file's "mesh", info): an STL file is +Z up, every other format +Y up, unless the user says
+// otherwise ("up" on a scene file's mesh object, --up on the command line).
+enum class UpAxis { y, z };
+// "y" or "z"; nullopt for anything else.
+std::optional<UpAxis> up_axis_named(std::string_view name);
+// `chosen` when given, else the file's own (z for STL, y otherwise).
+UpAxis model_up_axis(const ModelData& model, std::optional<UpAxis> chosen = std::nullopt);
+// The turn that brings a file's up axis to our +Y: the identity for y; for z, −90° about +X
+// (glRotate), so the file's +Z becomes +Y and its +Y becomes −Z.
+Mat4 up_axis_turn(UpAxis up);
 bool is_model_file(const std::string& path);  // by extension: .obj .gltf .glb .stl .ply
 
 // What `shadelab info` prints about a loaded model.
 struct ModelStats {
   std::size_t meshes = 0, triangles = 0, vertices = 0, materials = 0, textures = 0, lights = 0, cameras = 0;
   std::size_t meshes_with_normals = 0, meshes_with_uvs = 0, meshes_with_colors = 0;
-  Bounds bounds;  // world space
+  Bounds bounds;  // world space, turned by up_axis_turn as the renderer turns the model
 };
-ModelStats model_stats(const ModelData& model);
+ModelStats model_stats(const ModelData& model, std::optional<UpAxis> up = std::nullopt);
 
 // The lights a model scene uses: the file's own, scaled to a visible exposure where the file's
 // units would leave the model black or white (with a warning), or the default rig when it has none.
@@ -67,6 +80,7 @@ struct ModelFraming {
   Projection projection = Projection::perspective;
   std::optional<double> aspect;   // width / height of the picture to come; default: the scene settings'
   bool camera_from_file = false;  // the file's first camera instead of a framed one (InputError if none)
+  std::optional<UpAxis> up;       // the file's up axis; default: the format's (model_up_axis)
 };
 
 // Moves a model's materials and embedded images into `scene` (renumbering "embedded:N" references),
