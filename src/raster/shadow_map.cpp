@@ -7,6 +7,7 @@
 
 #include "shadelab/core/transform.hpp"
 #include "shadelab/raster/pipeline.hpp"
+#include "shadelab/shading/shadow_terminator.hpp"
 
 namespace shadelab {
 namespace {
@@ -38,9 +39,17 @@ constexpr float kSlopeBias = 1.0f;
 constexpr float kTexelBias = 0.5f;
 // |∂z_win/∂texel| ≥ 1 is a plane seen edge-on from the light; its slope is clamped so nothing is NaN.
 constexpr float kMaxSlope = 1.0f;
+// The normal offset k, in texels at grazing light: PCF's footprint around the point is ±2 texels, and
+// the facets of a curved receiver lie within about a texel of its smooth surface there.
+constexpr float kNormalOffsetTexels = 1.0f;
 
 const std::array<Vec3, 6> kCubeAxes{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),
                                     Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
+
+Vec3 unit_or_zero(Vec3 v) {
+  const float length = glm::length(v);
+  return length > 0.0f ? v / length : Vec3(0.0f);
+}
 
 Vec3 up_for(Vec3 axis) { return std::abs(axis.y) < 0.9f ? Vec3(0.0f, 1.0f, 0.0f) : Vec3(0.0f, 0.0f, 1.0f); }
 
@@ -53,13 +62,14 @@ std::array<Vec3, 8> corners(const Bounds& b) {
 
 // Draws every object's depth as seen through projection·view into a size² map.
 ShadowMapFace draw_face(const Scene& scene, const Mat4& view, const Mat4& projection, int size, float texel_depth,
-                        int threads) {
+                        float texel_size, int threads) {
   ShadowMapFace face;
   face.world_to_clip = projection * view;
   // In double: the plane transform's rows feed the slopes of every lookup.
   face.plane_to_clip = Mat4(glm::transpose(glm::inverse(glm::dmat4(face.world_to_clip))));
   face.size = size;
   face.texel_depth = texel_depth;
+  face.texel_size = texel_size;
   RenderTarget target = RenderTarget::depth_only(size, size);
   DrawOptions options;
   options.cull = CullMode::none;  // both sides occlude: a one-sided plane casts a shadow
@@ -91,7 +101,7 @@ LightShadowMap directional_map(const Scene& scene, const Bounds& bounds, Vec3 to
   const float texel = (std::max(hi.x - lo.x, hi.y - lo.y) + 2.0f * margin) / static_cast<float>(size);
   LightShadowMap map;
   map.kind = ShadowMapKind::single;
-  map.faces.push_back(draw_face(scene, view, projection, size, texel / (far - near), threads));
+  map.faces.push_back(draw_face(scene, view, projection, size, texel / (far - near), texel, threads));
   return map;
 }
 
@@ -107,15 +117,16 @@ DepthRange depth_range(const Bounds& bounds, Vec3 position) {
   return DepthRange{std::max(0.99f * glm::length(outside), kNearFraction * far), far};
 }
 
-// A perspective face looking along `axis` with tan(fov/2) = tan_half. texel_depth·(1/w) is the z_win
-// depth of one texel's footprint at eye depth w: (2·tan_half/S)·w · ∂z_win/∂d, ∂z_win/∂d = n·f/((f−n)·d²).
+// A perspective face looking along `axis` with tan(fov/2) = tan_half. A texel is (2·tan_half/S)·w wide at
+// eye depth w, and texel_depth·(1/w) is the z_win depth of that footprint: (2·tan_half/S)·w · ∂z_win/∂d,
+// ∂z_win/∂d = n·f/((f−n)·d²).
 ShadowMapFace perspective_face(const Scene& scene, Vec3 position, Vec3 axis, float tan_half, const DepthRange& range,
                                int size, int threads) {
   const Mat4 view = look_at(position, position + axis, up_for(axis));
   const Mat4 projection = perspective(degrees(2.0f * std::atan(tan_half)), 1.0f, range.near, range.far);
   const float texel_depth =
       2.0f * tan_half / static_cast<float>(size) * range.near * range.far / (range.far - range.near);
-  return draw_face(scene, view, projection, size, texel_depth, threads);
+  return draw_face(scene, view, projection, size, texel_depth, 2.0f * tan_half / static_cast<float>(size), threads);
 }
 
 }  // namespace
@@ -156,9 +167,16 @@ ShadowMaps build_shadow_maps(const Scene& scene, std::span<const ShadingLight> l
 // Percentage-closer filtering with receiver-plane depth (see shadow_map.hpp): 3×3 bilinear lookups, i.e.
 // texels i0−1 … i0+2 with weights (1−f, 1, 1, f)/3 per axis around the point (u, v) in texels; tap (i, j)
 // sees the point where map(i, j) ≥ z + ∂z/∂u·Δu + ∂z/∂v·Δv − b, with (Δu, Δv) from (u, v) to its centre.
-float face_visibility(const ShadowMapFace& face, Vec3 p, Vec3 n) {
-  const Vec4 clip = face.world_to_clip * Vec4(p, 1.0f);
+// The normal offset moves p (and the receiver's plane with it) by k·T·sinθ along the shading normal, T
+// the texel's world size at p: texel_size·w.
+float face_visibility(const ShadowMapFace& face, Vec3 p, Vec3 n, NormalOffset offset) {
+  Vec4 clip = face.world_to_clip * Vec4(p, 1.0f);
   if (!(clip.w > 0.0f)) return 1.0f;
+  if (offset.sin_to_light > 0.0f) {
+    p += (kNormalOffsetTexels * face.texel_size * clip.w * offset.sin_to_light) * offset.normal;
+    clip = face.world_to_clip * Vec4(p, 1.0f);
+    if (!(clip.w > 0.0f)) return 1.0f;
+  }
   const float inv_w = 1.0f / clip.w;
   const float size = static_cast<float>(face.size);
   const float u = (clip.x * inv_w + 1.0f) * 0.5f * size;
@@ -213,28 +231,46 @@ float face_visibility(const ShadowMapFace& face, Vec3 p, Vec3 n) {
   return std::clamp(1.0f - shadowed / 9.0f, 0.0f, 1.0f);
 }
 
-float map_visibility(const LightShadowMap& map, Vec3 p, Vec3 n) {
+float map_visibility(const LightShadowMap& map, Vec3 p, Vec3 n, NormalOffset offset) {
   switch (map.kind) {
     case ShadowMapKind::none: return 1.0f;
-    case ShadowMapKind::single: return face_visibility(map.faces[0], p, n);
+    case ShadowMapKind::single: return face_visibility(map.faces[0], p, n, offset);
     case ShadowMapKind::cube: {
       const Vec3 d = p - map.position;
       const Vec3 m = glm::abs(d);
       const std::size_t face = m.x >= m.y && m.x >= m.z ? (d.x >= 0.0f ? 0 : 1)
                                : m.y >= m.z           ? (d.y >= 0.0f ? 2 : 3)
                                                       : (d.z >= 0.0f ? 4 : 5);
-      return face_visibility(map.faces[face], p, n);
+      return face_visibility(map.faces[face], p, n, offset);
     }
   }
   return 1.0f;
 }
 
 bool light_visibility(const ShadingContext& context, const ShadowMaps& maps, Vec3 p, Vec3 ng, const Vec3* lit_normal,
-                      std::span<float> out) {
+                      std::span<float> out, const ShadowTriangle* smooth) {
   assert(out.size() <= maps.lights.size() && out.size() <= context.lights.size());
   // The side of the surface the viewer sees, as a shadow ray leaves it in the ray back end.
   const Vec3 to_viewer = context.orthographic ? context.infinite_view : context.eye - p;
   const Vec3 n = glm::dot(ng, to_viewer) >= 0.0f ? ng : -ng;
+  // Where the test starts and the smooth normal there (shadow_terminator.hpp); a flat surface: p and n.
+  Vec3 start = p, smooth_normal = unit_or_zero(n);
+  if (smooth) {
+    // b_k = ((p_k+1 − p) × (p_k+2 − p))·m / |m|², m = (p1 − p0) × (p2 − p0): p's barycentrics.
+    const std::array<Vec3, 3>& corner = smooth->position;
+    const Vec3 m = glm::cross(corner[1] - corner[0], corner[2] - corner[0]);
+    const float area = glm::dot(m, m);
+    Vec3 b(1.0f / 3.0f);
+    if (area > 0.0f)
+      for (int k = 0; k < 3; ++k)
+        b[k] = glm::dot(glm::cross(corner[static_cast<std::size_t>((k + 1) % 3)] - p,
+                                   corner[static_cast<std::size_t>((k + 2) % 3)] - p), m) / area;
+    const Vec3 interpolated = b.x * smooth->normal[0] + b.y * smooth->normal[1] + b.z * smooth->normal[2];
+    const float side = glm::dot(interpolated, n) >= 0.0f ? 1.0f : -1.0f;
+    const std::array<Vec3, 3> normals{side * smooth->normal[0], side * smooth->normal[1], side * smooth->normal[2]};
+    start = shadow_terminator_point(b, corner, normals);
+    smooth_normal = unit_or_zero(side * interpolated);
+  }
   bool any_shadowed = false;
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i] = 1.0f;
@@ -242,8 +278,16 @@ bool light_visibility(const ShadingContext& context, const ShadowMaps& maps, Vec
     const LightIncidence in = light_incidence(context.lights[i], p);
     if (in.scale == 0.0f) continue;
     if (lit_normal && glm::dot(*lit_normal, in.to_light) <= 0.0f) continue;  // adds nothing either way
-    // A light behind the surface's own plane is blocked by the surface (an opaque wall's far side).
-    out[i] = glm::dot(n, in.to_light) < 0.0f ? 0.0f : map_visibility(maps.lights[i], p, n);
+    // A light behind the surface is blocked by the surface itself (an opaque wall's far side).
+    if (behind_surface(n, smooth_normal, in.to_light)) {
+      out[i] = 0.0f;
+    } else {
+      // The receiver's plane: the smooth tangent plane where it faces the light, else the facet's.
+      const float cos_smooth = glm::dot(smooth_normal, in.to_light);
+      const Vec3 plane = cos_smooth > 0.0f ? smooth_normal : n;
+      const NormalOffset offset{smooth_normal, std::sqrt(std::max(0.0f, 1.0f - cos_smooth * cos_smooth))};
+      out[i] = map_visibility(maps.lights[i], start, plane, offset);
+    }
     any_shadowed = any_shadowed || out[i] < 1.0f;
   }
   return any_shadowed;

@@ -19,19 +19,37 @@
 #include "shadelab/ray/ray_caster.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "shadelab/core/parallel.hpp"
 #include "shadelab/core/transform.hpp"
+#include "shadelab/shading/shadow_terminator.hpp"
 #include "shadelab/shading/surface.hpp"
 
 namespace shadelab {
 
-bool light_visible(const WorldGeometry& world, Vec3 p, Vec3 ng, float magnitude, const ShadingLight& light) {
+ShadowOrigin smooth_shadow_origin(const WorldGeometry& world, std::size_t t, Vec3 b, Vec3 side_normal) {
+  const Vec3 smooth = world.normal_at(t, b);
+  const float side = glm::dot(smooth, side_normal) >= 0.0f ? 1.0f : -1.0f;  // mirrored objects, back faces
+  std::array<Vec3, 3> positions, normals;
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t v = world.vertex(t, k);
+    positions[static_cast<std::size_t>(k)] = world.positions[v];
+    normals[static_cast<std::size_t>(k)] = side * world.normals[v];
+  }
+  return ShadowOrigin{shadow_terminator_point(b, positions, normals), side_normal, side * smooth,
+                      static_cast<std::uint32_t>(t)};
+}
+
+bool light_visible(const WorldGeometry& world, const ShadowOrigin& origin, float magnitude, const ShadingLight& light) {
+  const Vec3 p = origin.point, ng = origin.geometric_normal;
   const Vec3 to_light = light.position.w == 0.0f ? Vec3(light.position) : Vec3(light.position) - p;
   // A light behind the surface, seen from this side, is blocked by the surface itself: an opaque
   // wall shadows its far side (without this, the offset would push the origin through the wall).
-  if (glm::dot(ng, to_light) < 0.0f) return false;
+  if (behind_surface(ng, origin.smooth_normal, to_light)) return false;
   Ray shadow;
   shadow.origin = offset_ray_origin(p, ng, ng, magnitude);
   if (light.position.w == 0.0f) {
@@ -42,6 +60,13 @@ bool light_visible(const WorldGeometry& world, Vec3 p, Vec3 ng, float magnitude,
     if (!(distance > 0.0f)) return true;
     shadow.direction = d / distance;
     shadow.t_max = distance;
+  }
+  if (origin.triangle != kNoTriangle && glm::dot(ng, shadow.direction) < 0.0f) {
+    // Into the terminator band: the ray meets the facet's own plane once; past the facet itself, go on.
+    const TriangleHit first = world.bvh.intersect(shadow);
+    if (!first.found()) return true;
+    if (first.triangle != origin.triangle) return false;
+    shadow.t_min = std::nextafter(first.t, std::numeric_limits<float>::infinity());
   }
   return !world.bvh.occluded(shadow);
 }
@@ -257,29 +282,10 @@ struct RayCaster {
 
     // Shadows: which lights reach p. A light behind the Phong normal adds no diffuse or specular
     // anyway, so its shadow ray is skipped.
-    const ShadingContext* c = &context;
-    ShadingContext shadowed = context;
-    if (settings.shadows && !lights.empty()) {
-      bool any_occluded = false;
-      const float magnitude = hit_magnitude(world, t, p);
-      const Vec3 viewer_side_normal = front ? ng : -ng;
-      const Vec3 lit_normal = back_side ? -phong_normal : phong_normal;
-      for (std::size_t i = 0; i < lights.size(); ++i) {
-        scratch.visible[i] = 1;
-        const LightIncidence in = light_incidence(lights[i], p);
-        if (in.scale == 0.0f) continue;
-        if (settings.shading == ShadingModel::phong && glm::dot(lit_normal, in.to_light) <= 0.0f) continue;
-        if (!light_visible(world, p, viewer_side_normal, magnitude, lights[i])) {
-          scratch.visible[i] = 0;
-          any_occluded = true;
-        }
-      }
-      if (any_occluded) {
-        mask_lights(lights, scratch.visible, scratch.masked);
-        shadowed.lights = scratch.masked;
-        c = &shadowed;
-      }
-    }
+    const Vec3 lit_normal = back_side ? -phong_normal : phong_normal;
+    ShadingContext shadowed;
+    const ShadingContext* c = &shadow_context(t, b, p, front, settings.shading == ShadingModel::phong ? &lit_normal : nullptr,
+                                              scratch, shadowed);
     const bool recompute = c != &context;  // cached colours assume every light visible
 
     switch (settings.shading) {
@@ -307,20 +313,25 @@ struct RayCaster {
 
   // The context a shadowed hit is lit with: `context` itself where every light reaches p, else one whose
   // occluded lights are masked (in `shadowed`, with scratch's storage). A light behind `lit_normal` (the
-  // shading normal on the lit side, when given) adds nothing anyway, so its shadow ray is skipped.
-  const ShadingContext& shadow_context(std::size_t t, Vec3 p, bool front, const Vec3* lit_normal, Scratch& scratch,
-                                       ShadingContext& shadowed) const {
+  // shading normal on the lit side, when given) adds nothing anyway, so its shadow ray is skipped. Where
+  // the vertex normals light the hit (all but flat shading of lambert, phong and blinn-phong), the rays
+  // start on their smooth surface (smooth_shadow_origin), so low-poly models keep a smooth terminator.
+  const ShadingContext& shadow_context(std::size_t t, Vec3 b, Vec3 p, bool front, const Vec3* lit_normal,
+                                       Scratch& scratch, ShadingContext& shadowed) const {
     if (!settings.shadows || lights.empty()) return context;
     bool any_occluded = false;
     const float magnitude = hit_magnitude(world, t, p);
     const Vec3 ng = world.geometric_normals[t];
     const Vec3 viewer_side_normal = front ? ng : -ng;
+    const bool smooth = settings.shading != ShadingModel::flat || settings.lighting == LightingModel::gl;
+    const ShadowOrigin origin = smooth ? smooth_shadow_origin(world, t, b, viewer_side_normal)
+                                       : flat_shadow_origin(p, viewer_side_normal);
     for (std::size_t i = 0; i < lights.size(); ++i) {
       scratch.visible[i] = 1;
       const LightIncidence in = light_incidence(lights[i], p);
       if (in.scale == 0.0f) continue;
       if (lit_normal && glm::dot(*lit_normal, in.to_light) <= 0.0f) continue;
-      if (!light_visible(world, p, viewer_side_normal, magnitude, lights[i])) {
+      if (!light_visible(world, origin, magnitude, lights[i])) {
         scratch.visible[i] = 0;
         any_occluded = true;
       }
@@ -346,11 +357,11 @@ struct RayCaster {
         a.footprint = footprint;
         const SurfacePoint point{p, world.normal_at(t, b), front};
         const TexturedSide side = resolve_surface(context, point, material_of(t), maps, a);
-        const ShadingContext& c = shadow_context(t, p, front, &side.normal, scratch, shadowed);
+        const ShadingContext& c = shadow_context(t, b, p, front, &side.normal, scratch, shadowed);
         return shade_side(c, p, side.normal, side.colours);
       }
       case ShadingModel::gouraud: {
-        const ShadingContext& c = shadow_context(t, p, front, nullptr, scratch, shadowed);
+        const ShadingContext& c = shadow_context(t, b, p, front, nullptr, scratch, shadowed);
         const bool recompute = &c != &context;
         const Vec3 texel = diffuse_texel(back_side ? maps.back : maps.front, uv, footprint);
         SplitColour sum;
@@ -364,7 +375,7 @@ struct RayCaster {
         return modulate(context, sum, texel);
       }
       case ShadingModel::flat: {
-        const ShadingContext& c = shadow_context(t, p, front, nullptr, scratch, shadowed);
+        const ShadingContext& c = shadow_context(t, b, p, front, nullptr, scratch, shadowed);
         const bool recompute = &c != &context;
         const Vec3 texel = diffuse_texel(back_side ? maps.back : maps.front, uv, footprint);
         if (settings.lighting == LightingModel::gl) {

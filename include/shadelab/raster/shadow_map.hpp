@@ -20,7 +20,14 @@
 //      receiver's plane at that texel's centre (receiver-plane depth: z_win is affine on screen for a
 //      plane, so the plane gives each tap its exact depth and a lit plane shows no acne at any angle),
 //      less a bias b = b0 + k·DZ — glPolygonOffset's units + factor·(max depth slope per texel) — for
-//      rounding and for the facets of curved surfaces.
+//      rounding and for the facets of curved surfaces;
+//   3. with a normal-offset bias: each lookup is made at p + k·T·sinθ·ns, ns the shading normal, T the
+//      world size of a texel at p, θ the angle between ns and the light — the receiver moved off the
+//      surface by a texel at grazing light, none at normal incidence, so the map's finite texels never
+//      shadow a curved receiver's own neighbourhood.
+// On smooth low-poly surfaces (a ShadowTriangle given) the test is made, as in the ray back end, at the
+// point of the smooth surface (shading/shadow_terminator.hpp, Hanika 2021) with the smooth tangent plane
+// as the receiver's plane where it faces the light, and step 1 blocks a light only behind both planes.
 // Results do not depend on the number of threads: the maps are drawn with the pipeline (bit-for-bit for
 // any thread count) and the lookup is a pure function.
 #pragma once
@@ -50,6 +57,7 @@ struct ShadowMapFace {
   Mat4 plane_to_clip{1.0f};     // (P·V)⁻ᵀ: carries a world plane (n, −n·p) into clip space
   int size = 0;                 // texels per side
   float texel_depth = 0.0f;     // z_win across one texel's footprint, times clip w (1 for orthographic)
+  float texel_size = 0.0f;      // world size of one texel, divided by clip w (1 for orthographic)
   std::vector<float> depth;     // size², row 0 at the top (window conventions of setup.hpp)
 };
 
@@ -69,19 +77,34 @@ struct ShadowMaps {
 ShadowMaps build_shadow_maps(const Scene& scene, std::span<const ShadingLight> lights, int threads,
                              const ShadowMapOptions& options = {});
 
+// The normal-offset bias of a lookup: the unit shading normal on the receiver's lit side and sinθ, θ its
+// angle to the light (none: a zero normal).
+struct NormalOffset {
+  Vec3 normal{0.0f};
+  float sin_to_light = 0.0f;
+};
+
 // The fraction of `face`'s PCF taps that see world point p on the plane through p with normal n (any
-// length, facing the light). 1 where p lies outside the map.
-float face_visibility(const ShadowMapFace& face, Vec3 p, Vec3 n);
+// length, facing the light), p first moved by the normal offset. 1 where p lies outside the map.
+float face_visibility(const ShadowMapFace& face, Vec3 p, Vec3 n, NormalOffset offset = {});
 
 // The same for a light's map (the cube face is the major axis of p − position).
-float map_visibility(const LightShadowMap& map, Vec3 p, Vec3 n);
+float map_visibility(const LightShadowMap& map, Vec3 p, Vec3 n, NormalOffset offset = {});
+
+// A triangle's world corners and unit vertex normals: the smooth surface its shadow test starts on.
+struct ShadowTriangle {
+  std::array<Vec3, 3> position;
+  std::array<Vec3, 3> normal;
+};
 
 // Each light's visibility at world point p of a surface with geometric normal `ng` (either orientation),
 // written to out[i] for i < out.size() (out.size() = min(lights, kMaxShadowedLights)). `lit_normal`,
 // where given, is the shading normal on the lit side: a light behind it adds nothing, so it is not
-// tested. Returns whether any light is (partly) shadowed; false means the unshadowed colour stands.
+// tested. `smooth`, where given, is p's triangle with the vertex normals that light it: the test is then
+// made on their smooth surface. Returns whether any light is (partly) shadowed; false means the
+// unshadowed colour stands.
 bool light_visibility(const ShadingContext& context, const ShadowMaps& maps, Vec3 p, Vec3 ng,
-                      const Vec3* lit_normal, std::span<float> out);
+                      const Vec3* lit_normal, std::span<float> out, const ShadowTriangle* smooth = nullptr);
 
 // Scratch for light_visibility in a fragment shader, on the stack (no allocation per pixel).
 struct LightVisibility {
@@ -89,9 +112,10 @@ struct LightVisibility {
   std::size_t count = 0;
 
   // Returns whether any light is shadowed at p; visible() then holds the visibilities for shade().
-  bool compute(const ShadingContext& context, const ShadowMaps& maps, Vec3 p, Vec3 ng, const Vec3* lit_normal) {
+  bool compute(const ShadingContext& context, const ShadowMaps& maps, Vec3 p, Vec3 ng, const Vec3* lit_normal,
+               const ShadowTriangle* smooth = nullptr) {
     count = std::min(maps.lights.size(), kMaxShadowedLights);
-    return light_visibility(context, maps, p, ng, lit_normal, std::span<float>(value.data(), count));
+    return light_visibility(context, maps, p, ng, lit_normal, std::span<float>(value.data(), count), smooth);
   }
   std::span<const float> visible() const { return std::span<const float>(value.data(), count); }
 };

@@ -12,6 +12,8 @@
 //   flat     the triangle's colour (centroid, face normal; gl: provoking vertex) lit again likewise.
 // So lighting stays where each model puts it and only the shadow edge is per pixel, and the two back ends
 // agree: a hard-shadowed pixel gets bit for bit the colour the ray back end's shadow ray gives it.
+// Where vertex normals light the pixel (Phong, Gouraud, gl flat), the test starts on their smooth
+// surface (a ShadowTriangle, shadow_map.hpp), as the ray back end's shadow rays do.
 #pragma once
 
 #include "shadelab/raster/shaders.hpp"
@@ -26,22 +28,36 @@ Vec3 geometric_normal(const PrimitiveInput<N>& tri) {
   return glm::cross(p1 - p0, p2 - p0);
 }
 
+// The world corners (varying `position_at`) and vertex normals (varying `normal_at`) of a primitive.
+template <int N>
+ShadowTriangle shadow_triangle(const PrimitiveInput<N>& tri, int position_at, int normal_at) {
+  ShadowTriangle t;
+  for (std::size_t k = 0; k < 3; ++k) {
+    t.position[k] = tri.vertices[k].vec3(position_at);
+    t.normal[k] = safe_normalize(tri.vertices[k].vec3(normal_at));
+  }
+  return t;
+}
+
 // Phong shading with shadows: the visibilities at the pixel, then shade() there.
 struct ShadowedPhongShader {
   static constexpr int varying_count = 6;  // world position, world normal
   PhongShader phong;
   const ShadowMaps* maps = nullptr;
 
-  struct Face { Vec3 geometric_normal; };
+  struct Face {
+    Vec3 geometric_normal;
+    ShadowTriangle smooth;
+  };
 
   Vec4 vertex(const VertexInput& in, Varyings<6>& out) const { return phong.vertex(in, out); }
-  Face primitive(const PrimitiveInput<6>& tri) const { return Face{geometric_normal(tri)}; }
+  Face primitive(const PrimitiveInput<6>& tri) const { return Face{geometric_normal(tri), shadow_triangle(tri, 0, 3)}; }
   Vec3 fragment(const Varyings<6>& in, const FragmentContext& ctx, const Face& face) const {
     const ShadingContext& context = *phong.u.context;
     const SurfacePoint point{in.vec3(0), safe_normalize(in.vec3(3)), ctx.front_facing};
     const Vec3 lit_normal = !point.front_facing && context.two_sided ? -point.normal : point.normal;
     LightVisibility visibility;
-    if (!visibility.compute(context, *maps, point.position, face.geometric_normal, &lit_normal))
+    if (!visibility.compute(context, *maps, point.position, face.geometric_normal, &lit_normal, &face.smooth))
       return shade(context, point, *phong.u.material);
     return shade(context, point, *phong.u.material, visibility.visible());
   }
@@ -59,6 +75,7 @@ struct ShadowedGouraudShader {
     std::array<Vec3, 3> position;
     std::array<Vec3, 3> normal;
     Vec3 geometric_normal;
+    ShadowTriangle smooth() const { return ShadowTriangle{position, normal}; }
   };
 
   Vec4 vertex(const VertexInput& in, Varyings<12>& out) const {
@@ -82,7 +99,8 @@ struct ShadowedGouraudShader {
     const ShadingContext& context = *gouraud.u.context;
     const Vec3 p = in.vec3(6);
     LightVisibility visibility;
-    if (!visibility.compute(context, *maps, p, t.geometric_normal, nullptr))
+    const ShadowTriangle smooth = t.smooth();
+    if (!visibility.compute(context, *maps, p, t.geometric_normal, nullptr, &smooth))
       return ctx.front_facing ? in.vec3(0) : in.vec3(3);
     // b_k = ((p_k+1 − p) × (p_k+2 − p))·n / |n|², n = (p1 − p0) × (p2 − p0): p's barycentrics in the triangle.
     const float area = glm::dot(t.geometric_normal, t.geometric_normal);
@@ -139,6 +157,7 @@ struct ShadowedGlFlatShader {
   struct Triangle {
     Vec3 provoking_position;
     Vec3 geometric_normal;
+    ShadowTriangle smooth;
   };
 
   Vec4 vertex(const VertexInput& in, Varyings<12>& out) const {
@@ -150,12 +169,12 @@ struct ShadowedGlFlatShader {
     return clip;
   }
   Triangle primitive(const PrimitiveInput<12>& tri) const {
-    return Triangle{tri.vertices[2].vec3(0), geometric_normal(tri)};
+    return Triangle{tri.vertices[2].vec3(0), geometric_normal(tri), shadow_triangle(tri, 0, 9)};
   }
   Vec3 fragment(const Varyings<12>& in, const FragmentContext& ctx, const Triangle& t) const {
     const ShadingContext& context = *per_vertex.u.context;
     LightVisibility visibility;
-    if (!visibility.compute(context, *maps, in.vec3(0), t.geometric_normal, nullptr))
+    if (!visibility.compute(context, *maps, in.vec3(0), t.geometric_normal, nullptr, &t.smooth))
       return ctx.front_facing ? in.vec3(3) : in.vec3(6);
     const Material& m = *per_vertex.u.material;
     const Vec3 n = in.vec3(9);

@@ -94,6 +94,7 @@ struct TexturedPhongShader {
     ScreenUvGradient gradient;
     UvFrame frame;           // world-space ∂P/∂u, ∂P/∂v for bump mapping
     Vec3 geometric_normal;   // for the shadow test
+    ShadowTriangle smooth;   // likewise: corners and vertex normals
   };
 
   Vec4 vertex(const VertexInput& in, Varyings<15>& out) const {
@@ -110,7 +111,10 @@ struct TexturedPhongShader {
     const Vec3 p0 = tri.vertices[0].vec3(0), p1 = tri.vertices[1].vec3(0), p2 = tri.vertices[2].vec3(0);
     return Face{screen_uv_gradient(tri, 3, t),
                 uv_frame(p0, p1, p2, tri.vertices[0].vec2(3), tri.vertices[1].vec2(3), tri.vertices[2].vec2(3)),
-                glm::cross(p1 - p0, p2 - p0)};
+                glm::cross(p1 - p0, p2 - p0),
+                ShadowTriangle{{p0, p1, p2},
+                               {safe_normalize(tri.vertices[0].vec3(5)), safe_normalize(tri.vertices[1].vec3(5)),
+                                safe_normalize(tri.vertices[2].vec3(5))}}};
   }
   Vec3 fragment(const Varyings<15>& in, const FragmentContext& ctx, const Face& face) const {
     const ShadingContext& context = *u.context;
@@ -125,7 +129,7 @@ struct TexturedPhongShader {
     const TexturedSide side = resolve_surface(context, point, *u.material, *t.textures, a);
     if (t.maps) {
       LightVisibility visibility;
-      if (visibility.compute(context, *t.maps, point.position, face.geometric_normal, &side.normal))
+      if (visibility.compute(context, *t.maps, point.position, face.geometric_normal, &side.normal, &face.smooth))
         return shade_side(context, point.position, side.normal, side.colours, visibility.visible());
     }
     return shade_side(context, point.position, side.normal, side.colours);
@@ -190,7 +194,8 @@ struct TexturedGouraudShader {
     const Vec3 texel = diffuse_texel(textures, uv, tri.gradient.footprint(ctx.x, ctx.y, uv));
     if (t.maps) {
       LightVisibility visibility;
-      if (visibility.compute(context, *t.maps, in.vec3(0), tri.geometric_normal, nullptr))
+      const ShadowTriangle smooth{tri.position, tri.normal};
+      if (visibility.compute(context, *t.maps, in.vec3(0), tri.geometric_normal, nullptr, &smooth))
         return modulate(context, relit(tri, in.vec3(0), back, visibility.visible()), texel);
     }
     if (provoking) return modulate(context, ctx.front_facing ? tri.provoking_front : tri.provoking_back, texel);
