@@ -71,6 +71,7 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.samples_per_pixel) s.samples_per_pixel = *o.samples_per_pixel;
   if (o.seed) s.seed = *o.seed;
   if (o.max_depth) s.max_depth = *o.max_depth;
+  if (o.path_brdf) s.path_brdf = parse_or_throw("--path-brdf", *o.path_brdf, parse_path_brdf, "lecture, physical");
   if (o.samples) {
     if (supersampling_grid(*o.samples) == 0)
       throw InputError({}, "--samples",
@@ -178,6 +179,27 @@ PathStats render_path_progressively(const Scene& scene, const RenderSettings& se
   return result.stats;
 }
 
+// The path tracer's own BRDF, as the status line names it.
+std::string path_brdf_name(const RenderSettings& s) {
+  if (s.path_brdf == PathBrdf::lecture) return fmt::format("lecture BRDF ({} lighting)", to_string(s.lighting));
+  return "physical BRDF (Lambert + normalised Phong)";
+}
+
+// What the path tracer does not take from the flags given: the physical BRDF has no lighting model, and
+// every BRDF is evaluated per hit, so Gouraud and flat shading are not what the local back ends draw.
+std::vector<std::string> path_ignored_flags(const SettingsOverrides& given, const RenderSettings& s) {
+  std::vector<std::string> warnings;
+  if (given.lighting && s.path_brdf == PathBrdf::physical)
+    warnings.push_back(fmt::format("the path tracer ignores --lighting {}: its physical BRDF is Lambert + normalised "
+                                   "Phong (--path-brdf lecture uses the lighting model)",
+                                   to_string(s.lighting)));
+  if (given.shading && s.shading == ShadingModel::gouraud)
+    warnings.push_back("the path tracer ignores --shading gouraud: it shades every hit with the interpolated normal, as phong");
+  if (given.shading && s.shading == ShadingModel::flat)
+    warnings.push_back("the path tracer reads --shading flat as the facet's normal at every hit, not one colour per triangle");
+  return warnings;
+}
+
 }  // namespace
 
 int render_command(const RenderOptions& options) {
@@ -192,6 +214,8 @@ int render_command(const RenderOptions& options) {
   std::string extra;
   bool stopped = false, over_time = false;
   if (settings.backend == Backend::path) {
+    for (const std::string& w : path_ignored_flags(options.settings, settings))
+      std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
     const PathStats stats =
         render_path_progressively(scene, settings, options.output, options.quiet, options.max_seconds, over_time);
     extra = fmt::format(", {} samples per pixel{}, {:.2f} M samples/s", stats.samples_per_pixel,
@@ -202,12 +226,14 @@ int render_command(const RenderOptions& options) {
     if (settings.samples > 1) extra = fmt::format(", {} samples per pixel", settings.samples);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The local back ends name their lighting and shading models; the path tracer its BRDF.
+  const std::string models = settings.backend == Backend::path
+                                 ? path_brdf_name(settings)
+                                 : fmt::format("{} lighting, {} shading", to_string(settings.lighting), to_string(settings.shading));
   if (!options.quiet || stopped)
-    std::printf("shadelab: %s %s (%dx%d, %s lighting, %s shading, %s, %zu triangles%s, %.2f s)\n",
-                stopped ? "stopped early; wrote" : "wrote", absolute(options.output).c_str(), settings.width,
-                settings.height, std::string(to_string(settings.lighting)).c_str(),
-                std::string(to_string(settings.shading)).c_str(), std::string(to_string(settings.backend)).c_str(),
-                scene.triangle_count(), extra.c_str(), seconds);
+    std::printf("shadelab: %s %s (%dx%d, %s, %s, %zu triangles%s, %.2f s)\n", stopped ? "stopped early; wrote" : "wrote",
+                absolute(options.output).c_str(), settings.width, settings.height, models.c_str(),
+                std::string(to_string(settings.backend)).c_str(), scene.triangle_count(), extra.c_str(), seconds);
   return stopped ? 130 : 0;  // 130: stopped by Ctrl-C, as shells report it
 }
 

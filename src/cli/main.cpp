@@ -75,6 +75,10 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
   optional_option(app, "--seed", s.seed, "path tracer: random seed (the same seed gives the same image)");
   optional_option(app, "--max-depth", s.max_depth, "path tracer: path length (1 = direct light only)")
       ->check(CLI::Range(1, 1024));
+  optional_option(app, "--path-brdf", s.path_brdf,
+                  "path tracer: physical (Lambert + normalised Phong, the default) or lecture (the --lighting "
+                  "model's own terms for the lights: --max-depth 1 is the ray caster's picture)")
+      ->check(CLI::IsMember({"lecture", "physical"}));
   optional_option(app, "--samples", s.samples,
                   "anti-aliasing: samples per pixel on a regular grid, a perfect square (1, 4, 9, 16, ...); "
                   "raster and ray (the path tracer's --spp already anti-alias)")

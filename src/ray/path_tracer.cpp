@@ -6,12 +6,15 @@
 #include "shadelab/ray/path_tracer.hpp"
 
 #include <algorithm>
+#include <array>
+#include <span>
 #include <chrono>
 #include <vector>
 
 #include "shadelab/core/parallel.hpp"
 #include "shadelab/ray/ray_caster.hpp"
 #include "shadelab/ray/world.hpp"
+#include "shadelab/shading/shadow_terminator.hpp"
 #include "shadelab/shading/surface.hpp"
 #include "sampling.hpp"
 
@@ -21,6 +24,7 @@ namespace {
 constexpr int kTileSize = 16;
 constexpr int kRouletteDepth = 3;  // Russian roulette from the fourth path vertex on
 constexpr int kMaxPassSamples = 8;  // samples per pass, so the time-based callback can come often
+constexpr std::size_t kMaxLectureLights = 64;  // lights the lecture BRDF sums (the rest are left out)
 
 float luminance(Vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
@@ -32,6 +36,7 @@ struct Brdf {
   Vec3 emission{0.0f};
   float diffuse_probability = 1.0f;  // chance of sampling the diffuse lobe rather than the Phong lobe
   bool scatters = false;
+  SurfaceColours local;  // for --path-brdf lecture: the side's ρd, ρs, n as the local model reads them (ρa, Le 0)
 };
 
 Brdf make_brdf(const SurfaceColours& m) {
@@ -48,6 +53,7 @@ Brdf make_brdf(const SurfaceColours& m) {
   }
   b.shininess = glm::max(m.shininess, 0.0f);
   b.emission = m.emission;
+  b.local = SurfaceColours{Vec3(0.0f), m.diffuse, m.specular, Vec3(0.0f), m.shininess};
   const float d = b.diffuse.r + b.diffuse.g + b.diffuse.b, s = b.specular.r + b.specular.g + b.specular.b;
   b.scatters = d + s > 0.0f;
   b.diffuse_probability = b.scatters ? d / (d + s) : 1.0f;
@@ -80,6 +86,10 @@ struct PathTracer {
   const RenderSettings& settings;
   WorldGeometry world;
   std::vector<ShadingLight> lights;
+  // --path-brdf lecture: the local model lights with `lights`, without any ambient term (the light
+  // paths stand for it) — shade_side() with the shadow rays' visibilities, exactly the ray caster's sum.
+  std::vector<ShadingLight> lecture_lights;
+  ShadingContext lecture;
   std::vector<Brdf> front, back;  // per material; back = front without two_sided, but without emission
   // Textures (surface.hpp): the albedo ρd (and ρa, unused here) times the diffuse texel and the vertex
   // colour, the shading normal bumped / normal-mapped, at every hit; the mip level from the primary
@@ -95,6 +105,12 @@ struct PathTracer {
   PathTracer(const Scene& s, const RenderSettings& rs)
       : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(lights_for_global_illumination(s.lights))),
         textures(load_textures(s)), differentials(camera_differentials(s.camera, rs.width, rs.height)) {
+    if (settings.path_brdf == PathBrdf::lecture) {
+      lecture_lights = lights;
+      for (ShadingLight& l : lecture_lights) l.ambient = Vec3(0.0f);
+      lecture = make_shading_context(scene, settings, lecture_lights);
+      lecture.global_ambient = Vec3(0.0f);
+    }
     for (const Object& o : scene.objects)
       textured_object.push_back(o.mesh < scene.meshes.size() && needs_texturing(textures.of(o.material), scene.meshes[o.mesh]));
     for (const Material& m : scene.materials) {
@@ -202,16 +218,42 @@ struct PathTracer {
 
       const Vec3 r = 2.0f * glm::dot(ns, wo) * ns - wo;  // mirror direction of ωo
       const float magnitude = hit_magnitude(world, t, p);
+      // Shadow rays start on the smooth surface of the vertex normals (flat shading: on the facet), so a
+      // low-poly model keeps a smooth terminator (shading/shadow_terminator.hpp).
+      const ShadowOrigin origin = settings.shading == ShadingModel::flat
+                                      ? flat_shadow_origin(p, ng)
+                                      : smooth_shadow_origin(world, t, hit.barycentric, ng);
 
       // Next-event estimation, point-like lights: L += β·f·E·cosθ where unoccluded, with the irradiance
-      // at normal incidence E = π·d_l·att·spot (ShadingLight's colours are OpenGL units, E/π).
+      // at normal incidence E = π·d_l·att·spot (ShadingLight's colours are OpenGL units, E/π). With the
+      // lecture BRDF: L += β·Σ v_l·att·spot·(ρd·max(N·L,0)·d_l + ρs·S·s_l), the local model's own terms.
+      if (settings.path_brdf == PathBrdf::lecture) {
+        std::array<float, kMaxLectureLights> visibility;
+        visibility.fill(1.0f);
+        const std::size_t count = std::min(lights.size(), visibility.size());
+        for (std::size_t i = 0; i < count; ++i) {
+          const LightIncidence in = light_incidence(lights[i], p);
+          if (in.scale == 0.0f || glm::dot(ns, in.to_light) <= 0.0f) continue;
+          ++rays;
+          if (!light_visible(world, origin, magnitude, lights[i])) visibility[i] = 0.0f;
+        }
+        ShadingContext seen = lecture;
+        seen.lights = std::span<const ShadingLight>(lecture_lights.data(), count);
+        if (depth > 0) {  // after a bounce the viewer is where the path came from, along ωo
+          seen.eye = p + wo;
+          seen.orthographic = false;
+          seen.local_viewer = true;
+        }
+        radiance += beta * shade_side(seen, p, ns, brdf.local, std::span<const float>(visibility.data(), count));
+      }
       for (const ShadingLight& light : lights) {
+        if (settings.path_brdf == PathBrdf::lecture) break;
         const LightIncidence in = light_incidence(light, p);
         if (in.scale == 0.0f) continue;
         const float cos_theta = glm::dot(ns, in.to_light);
-        if (cos_theta <= 0.0f || glm::dot(ng, in.to_light) <= 0.0f) continue;
+        if (cos_theta <= 0.0f) continue;
         ++rays;
-        if (!light_visible(world, p, ng, magnitude, light)) continue;
+        if (!light_visible(world, origin, magnitude, light)) continue;
         radiance += beta * evaluate_brdf(brdf, r, in.to_light) * light.diffuse * (kPi * in.scale * cos_theta);
       }
 
@@ -231,10 +273,11 @@ struct PathTracer {
           const float cos_light = std::abs(glm::dot(ng_light, wi));
           const float cos_theta = glm::dot(ns, wi);
           const Vec3 le = side_of(e, wi).emission;
-          if (cos_theta > 0.0f && glm::dot(ng, wi) > 0.0f && cos_light > 0.0f && le != Vec3(0.0f)) {
+          if (cos_theta > 0.0f && !behind_surface(ng, origin.smooth_normal, wi) && cos_light > 0.0f && le != Vec3(0.0f)) {
             const float light_pdf = emitter_area_pdf[e] * dist2 / cos_light;
-            if (visible(p, q, ng, ng_light, magnitude, hit_magnitude(world, e, q), rays)) {
-              const float weight = power_heuristic(light_pdf, brdf_pdf(brdf, ns, r, wi));
+            if (visible(origin.point, q, ng, ng_light, magnitude, hit_magnitude(world, e, q), rays)) {
+              // Below the facet's plane a BRDF sample is absorbed: there emitter sampling is the only strategy.
+              const float weight = glm::dot(ng, wi) > 0.0f ? power_heuristic(light_pdf, brdf_pdf(brdf, ns, r, wi)) : 1.0f;
               radiance += beta * evaluate_brdf(brdf, r, wi) * le * (cos_theta * weight / light_pdf);
             }
           }

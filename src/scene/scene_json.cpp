@@ -52,7 +52,7 @@ Camera parse_camera(const JsonNode& node) {
 RenderSettings parse_settings(const JsonNode& node) {
   node.expect_object({"width", "height", "lighting", "shading", "backend", "ambient", "background", "local_viewer",
                       "two_sided", "cull", "exposure", "output", "shadows", "spp", "seed", "max_depth", "samples",
-                      "transparent"},
+                      "transparent", "path_brdf"},
                      "the settings");
   RenderSettings s;
   if (auto v = node.find("width")) s.width = static_cast<int>(v->integer_in(1, kMaxImageSide));
@@ -73,6 +73,7 @@ RenderSettings parse_settings(const JsonNode& node) {
   if (auto v = node.find("spp")) s.samples_per_pixel = static_cast<int>(v->integer_in(1, 1 << 20));
   if (auto v = node.find("seed")) s.seed = static_cast<std::uint64_t>(v->integer_in(0, std::int64_t{1} << 53));
   if (auto v = node.find("max_depth")) s.max_depth = static_cast<int>(v->integer_in(1, 1024));
+  if (auto v = node.find("path_brdf")) s.path_brdf = *parse_path_brdf(v->one_of({"physical", "lecture"}));
   if (auto v = node.find("samples")) {
     s.samples = static_cast<int>(v->integer_in(1, kMaxSamples));
     if (supersampling_grid(s.samples) == 0)

@@ -143,6 +143,63 @@ TEST(PathTracer, DirectLightingEqualsTheRayCastersLambert) {
   EXPECT_NEAR(mean(traced), mean(cast), 0.002 * mean(cast));
 }
 
+// With --path-brdf lecture the path tracer reflects the lights by the local model of settings.lighting:
+// at max_depth 1, Phong shading and no ambient term, its pixel averages are the ray caster's picture with
+// shadows (rendered 4×4 times larger and box-filtered, to average over the same pixel area as the jittered
+// samples) within the Monte Carlo error of that area — for every lighting model, highlights included.
+TEST(PathTracer, LectureBrdfAtDepthOneEqualsTheRayCasterForEveryLightingModel) {
+  Scene s = small_scene(48, 36);
+  s.camera.eye = Vec3(0.0f, 2.2f, 3.5f);
+  s.camera.target = Vec3(0.0f, 0.3f, 0.0f);
+  s.camera.fov_y = 50.0f;
+  s.settings.shading = ShadingModel::phong;
+  s.settings.shadows = true;
+  s.settings.path_brdf = PathBrdf::lecture;
+  s.settings.max_depth = 1;
+  s.settings.samples_per_pixel = 256;
+  add_object(s, make_plane(Vec2(20.0f), 4, 4), add_material(s, Vec3(0.6f, 0.5f, 0.4f), Vec3(0.3f), 12.0f));
+  add_object(s, make_sphere(0.5f, 48, 24), add_material(s, Vec3(0.2f, 0.4f, 0.7f), Vec3(0.6f), 40.0f),
+             translate(Vec3(0.3f, 0.5f, 0.0f)));
+  add_point_light(s, Vec3(-1.5f, 3.0f, 1.0f), 300.0f, Vec3(1.0f, 0.9f, 0.8f));
+  s.lights.push_back(Light{DirectionalLight{Vec3(0.4f, -1.0f, -0.3f), Vec3(1.0f), 0.4f}});
+  GlLight gl;
+  gl.position = Vec4(-0.5f, 1.5f, 2.0f, 1.0f);
+  gl.diffuse = Vec3(0.8f);
+  gl.specular = Vec3(0.5f, 0.6f, 0.7f);  // a specular colour of its own: the physical BRDF would not read it
+  s.lights.push_back(Light{gl});
+
+  for (LightingModel lighting : {LightingModel::lambert, LightingModel::phong, LightingModel::blinn_phong, LightingModel::gl}) {
+    s.settings.lighting = lighting;
+    const Image traced = render_path(s, s.settings).image;
+    RenderSettings fine = s.settings;
+    fine.width *= 4;
+    fine.height *= 4;
+    const Image cast_fine = render_ray(s, fine);
+    double relative = 0.0, sum_traced = 0.0, sum_cast = 0.0;
+    int counted = 0;
+    for (int y = 0; y < traced.height; ++y)
+      for (int x = 0; x < traced.width; ++x) {
+        Vec3 cast(0.0f);
+        for (int j = 0; j < 4; ++j)
+          for (int i = 0; i < 4; ++i) cast += cast_fine.at(4 * x + i, 4 * y + j) / 16.0f;
+        for (int c = 0; c < 3; ++c) {
+          sum_traced += traced.at(x, y)[c];
+          sum_cast += cast[c];
+          if (cast[c] > 0.01f) {
+            relative += std::abs(traced.at(x, y)[c] - cast[c]) / cast[c];
+            ++counted;
+          }
+        }
+      }
+    relative /= counted;
+    std::printf("[ lecture  ] %-12s mean relative error %.4f%% over %d channel values, ratio of sums %.5f\n",
+                std::string(to_string(lighting)).c_str(), 100.0 * relative, counted, sum_traced / sum_cast);
+    EXPECT_GT(counted, static_cast<int>(traced.pixels.size())) << to_string(lighting);
+    EXPECT_LT(relative, 0.015) << to_string(lighting);
+    EXPECT_NEAR(sum_traced / sum_cast, 1.0, 0.003) << to_string(lighting);
+  }
+}
+
 // An emissive sphere (radiance Le, radius R) at height h over a diffuse floor (albedo ρ), nothing else.
 // A sphere above the horizon gives the irradiance of a point source of intensity πR²·Le, so at
 // distance d and angle θ: E = π·Le·(R/d)²·cosθ and L = (ρ/π)·E = ρ·Le·R²·h/d³. Direct lighting

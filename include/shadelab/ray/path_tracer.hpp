@@ -26,13 +26,24 @@
 //    camera, plus light and emitter NEE at the first hit and emitters found by one BSDF sample).
 //  * Russian roulette from the fourth vertex on, survival = min(max β, 0.95), unbiased.
 //  * The shading normal is the interpolated one (or the geometric one with flat shading), turned to
-//    the side the ray arrives from; light never passes below the geometric surface.
+//    the side the ray arrives from; a sampled bounce never passes below the geometric surface. Shadow
+//    rays of next-event estimation start on the smooth surface of the vertex normals (ray_caster.hpp's
+//    ShadowOrigin, Hanika 2021), so a light in the terminator band — behind the facet, in front of the
+//    smooth tangent plane — still lights a low-poly model there.
 //  * Textures (shading/surface.hpp): ρd is multiplied by the diffuse texel and the vertex colour, and the
 //    shading normal is bump- or normal-mapped (under every shading setting: the path tracer shades per
 //    hit), before the energy-conserving scale; the mip level comes from the camera ray's differentials at
 //    the first hit, level 0 (bilinear) after a bounce. Emission and ρs are not textured.
-//  * settings.lighting, cull and the camera's near/far planes do not apply: the path tracer has its
-//    own BRDF and sees every face at any distance.
+//  * settings.path_brdf = lecture replaces the reflection of the point-like lights by the local model of
+//    settings.lighting, term for term: L += β·shade_side(p, N, ρd, ρs, n) with each light's shadow-ray
+//    visibility, no ambient (ρa, the global ambient and the lights' a_l: the light paths stand for it) and
+//    no Le (emission is added once, as above). With max_depth 1, Phong shading and ambient 0 that is the
+//    ray caster's picture with shadows, pixel for pixel up to the Monte Carlo error of the pixel area;
+//    after a bounce the viewer is the path's previous vertex. Emitters and the bounces themselves keep
+//    the physical BRDF above (the lecture lobes are not reciprocal and have no sampling density).
+//  * settings.lighting (with the physical BRDF), cull and the camera's near/far planes do not apply: the
+//    path tracer has its own BRDF and sees every face at any distance; it shades every hit, so Gouraud
+//    shading is the interpolated normal's, as Phong, and flat the facet's normal at the hit.
 //  * Pixel samples are jittered uniformly inside the pixel (box filter); the random numbers of sample
 //    s of pixel p come from a PCG32 stream seeded by (seed, p, s), so the image is the same for any
 //    number of threads.

@@ -15,6 +15,9 @@ enum class LightingModel { lambert, phong, blinn_phong, gl };
 enum class ShadingModel { flat, gouraud, phong };
 enum class Backend { raster, ray, path };
 enum class CullMode { none, back };
+// The path tracer's BRDF: `physical` (Lambert + normalised Phong lobe, energy-conserving) or `lecture`
+// (the local lighting model's own terms for the light sources, so that depth 1 is the ray caster's picture).
+enum class PathBrdf { physical, lecture };
 
 struct RenderSettings {
   int width = 800;
@@ -36,6 +39,7 @@ struct RenderSettings {
   int samples_per_pixel = 64;
   std::uint64_t seed = 1;
   int max_depth = 8;         // path vertices after the camera; 1 = direct lighting only
+  PathBrdf path_brdf = PathBrdf::physical;
   // Anti-aliasing (raster and ray): samples per pixel on a regular √N × √N grid, box-filtered; N a
   // perfect square. The path tracer ignores it: its `samples_per_pixel` are jittered inside each pixel.
   int samples = 1;
@@ -67,10 +71,12 @@ std::string_view to_string(ShadingModel m);
 std::string_view to_string(Backend b);
 std::string_view to_string(CullMode c);
 std::string_view to_string(OutputEncoding e);
+std::string_view to_string(PathBrdf b);
 std::optional<LightingModel> parse_lighting_model(std::string_view s);
 std::optional<ShadingModel> parse_shading_model(std::string_view s);
 std::optional<Backend> parse_backend(std::string_view s);
 std::optional<CullMode> parse_cull_mode(std::string_view s);
 std::optional<OutputEncoding> parse_output_encoding(std::string_view s);
+std::optional<PathBrdf> parse_path_brdf(std::string_view s);
 
 }  // namespace shadelab
