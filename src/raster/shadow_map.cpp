@@ -42,6 +42,9 @@ constexpr float kMaxSlope = 1.0f;
 // The normal offset k, in texels at grazing light: PCF's footprint around the point is ±2 texels, and
 // the facets of a curved receiver lie within about a texel of its smooth surface there.
 constexpr float kNormalOffsetTexels = 1.0f;
+// A plane's receiver-plane depth is exact (no acne at any angle), so there an offset would only move the
+// shadow's edge: it is made on curved receivers only, whose vertex normals turn more than ~0.8° from the facet.
+constexpr float kFlatCosine = 0.9999f;
 
 const std::array<Vec3, 6> kCubeAxes{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),
                                     Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)};
@@ -255,6 +258,7 @@ bool light_visibility(const ShadingContext& context, const ShadowMaps& maps, Vec
   const Vec3 n = glm::dot(ng, to_viewer) >= 0.0f ? ng : -ng;
   // Where the test starts and the smooth normal there (shadow_terminator.hpp); a flat surface: p and n.
   Vec3 start = p, smooth_normal = unit_or_zero(n);
+  bool curved = false;  // whether the vertex normals stand apart from the facet's: the normal offset's receivers
   if (smooth) {
     // b_k = ((p_k+1 − p) × (p_k+2 − p))·m / |m|², m = (p1 − p0) × (p2 − p0): p's barycentrics.
     const std::array<Vec3, 3>& corner = smooth->position;
@@ -270,6 +274,8 @@ bool light_visibility(const ShadingContext& context, const ShadowMaps& maps, Vec
     const std::array<Vec3, 3> normals{side * smooth->normal[0], side * smooth->normal[1], side * smooth->normal[2]};
     start = shadow_terminator_point(b, corner, normals);
     smooth_normal = unit_or_zero(side * interpolated);
+    const Vec3 facet = unit_or_zero(n);
+    for (const Vec3& vertex_normal : normals) curved = curved || glm::dot(vertex_normal, facet) < kFlatCosine;
   }
   bool any_shadowed = false;
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -285,7 +291,7 @@ bool light_visibility(const ShadingContext& context, const ShadowMaps& maps, Vec
       // The receiver's plane: the smooth tangent plane where it faces the light, else the facet's.
       const float cos_smooth = glm::dot(smooth_normal, in.to_light);
       const Vec3 plane = cos_smooth > 0.0f ? smooth_normal : n;
-      const NormalOffset offset{smooth_normal, std::sqrt(std::max(0.0f, 1.0f - cos_smooth * cos_smooth))};
+      const NormalOffset offset{smooth_normal, curved ? std::sqrt(std::max(0.0f, 1.0f - cos_smooth * cos_smooth)) : 0.0f};
       out[i] = map_visibility(maps.lights[i], start, plane, offset);
     }
     any_shadowed = any_shadowed || out[i] < 1.0f;

@@ -1,7 +1,8 @@
 // src/ray/path_tracer.cpp — unbiased path tracing with next-event estimation and MIS.
 //
-// Owns: the path loop, the BRDF (Lambert + normalised Phong), light and emitter sampling, the
-// progressive accumulation. Must not touch: the local lighting models, the rasterizer, encoding.
+// Owns: the path loop, the BRDF (Lambert + normalised Phong; or, with --path-brdf lecture, the local model
+// called through shade_side() for the lights), light and emitter sampling, the progressive accumulation.
+// Must not touch: the local lighting models (it only calls them), the rasterizer, encoding.
 // (The radiometric conventions are stated in path_tracer.hpp.)
 #include "shadelab/ray/path_tracer.hpp"
 

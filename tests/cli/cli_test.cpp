@@ -220,3 +220,40 @@ TEST(Cli, SheetRendersAGrid) {
 }
 
 }  // namespace
+
+namespace {
+
+// The path tracer has its own BRDF: the status line names it instead of lighting and shading models,
+// a warning says which of the flags given it ignores, and --path-brdf (or "path_brdf") picks it.
+TEST(Cli, PathTracerNamesItsBrdfAndWarnsOfTheFlagsItIgnores) {
+  const fs::path dir = shadelab::test::output_dir();
+  const std::string out = quote((dir / "path-brdf.png").string());
+  const std::string base = "render showcase --backend path --spp 1 --width 16 --height 12 -o " + out;
+  const auto physical = run_shadelab(base + " --lighting phong --shading gouraud");
+  ASSERT_EQ(physical.exit_code, 0) << physical.output;
+  EXPECT_NE(physical.output.find("physical BRDF (Lambert + normalised Phong), path"), std::string::npos) << physical.output;
+  EXPECT_EQ(physical.output.find("phong lighting"), std::string::npos) << physical.output;
+  EXPECT_NE(physical.output.find("warning: the path tracer ignores --lighting phong"), std::string::npos) << physical.output;
+  EXPECT_NE(physical.output.find("warning: the path tracer ignores --shading gouraud"), std::string::npos) << physical.output;
+
+  const auto lecture = run_shadelab(base + " --lighting phong --path-brdf lecture");
+  ASSERT_EQ(lecture.exit_code, 0) << lecture.output;
+  EXPECT_NE(lecture.output.find("lecture BRDF (phong lighting), path"), std::string::npos) << lecture.output;
+  EXPECT_EQ(lecture.output.find("warning"), std::string::npos) << lecture.output;
+
+  const fs::path scene = dir / "path-brdf.json";
+  write_text(scene, R"({ "settings": { "backend": "path", "path_brdf": "lecture", "spp": 1, "width": 8, "height": 8 },
+    "objects": [ { "primitive": "sphere" } ], "lights": [ { "type": "point", "position": [2, 2, 2] } ] })");
+  const auto from_file = run_shadelab("render " + quote(scene.string()) + " -o " + out);
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.output;
+  EXPECT_NE(from_file.output.find("lecture BRDF"), std::string::npos) << from_file.output;
+
+  const auto ray = run_shadelab("render showcase --width 16 --height 12 --backend ray -o " + out);
+  EXPECT_NE(ray.output.find("blinn-phong lighting, phong shading, ray"), std::string::npos) << ray.output;
+
+  const auto bad = run_shadelab(base + " --path-brdf energy");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--path-brdf"), std::string::npos) << bad.output;
+}
+
+}  // namespace

@@ -61,6 +61,8 @@ std::vector<std::pair<std::string, Light>> side_lights() {
           {"point", Light{PointLight{Vec3(5.0f, 0.8f, 1.0f), 1500.0f, Vec3(1.0f)}}}};
 }
 
+Vec3 linear_to_srgb_vec(Vec3 c) { return Vec3(linear_to_srgb(c.r), linear_to_srgb(c.g), linear_to_srgb(c.b)); }
+
 struct Darkening {
   int lit = 0;         // pixels on the lit side of the smooth terminator
   int darker = 0;      // of those, darker with shadows than without by more than 2/255 (sRGB, 8 bit)
@@ -128,6 +130,30 @@ void expect_smooth_terminator(int segments, int rings, bool unchanged_everywhere
 
 TEST(ShadowTerminator, CoarseSmoothSphereLitFromTheSideHasNoShadowedFacetsOnItsLitSide) {
   expect_smooth_terminator(12, 6, false);
+}
+
+// Both back ends start the test on the same smooth surface, so with shadows they still draw the same
+// coarse sphere: the agreement bound of the unshadowed pictures (99.5% of the pixels within 1/255).
+TEST(ShadowTerminator, RasterAndRayAgreeOnTheShadowedCoarseSphere) {
+  for (const auto& [name, light] : side_lights()) {
+    const Scene scene = lone_sphere(12, 6, light);
+    for (ShadingModel shading : {ShadingModel::phong, ShadingModel::gouraud}) {
+      RenderSettings settings = scene.settings;
+      settings.shading = shading;
+      settings.shadows = true;
+      settings.backend = Backend::raster;
+      const Image raster = render(scene, settings);
+      settings.backend = Backend::ray;
+      const Image ray = render(scene, settings);
+      int close = 0;
+      for (std::size_t i = 0; i < ray.pixels.size(); ++i)
+        close += max_component(glm::abs(linear_to_srgb_vec(ray.pixels[i]) - linear_to_srgb_vec(raster.pixels[i]))) <= 1.0f / 255.0f;
+      const double fraction = static_cast<double>(close) / static_cast<double>(ray.pixels.size());
+      std::printf("[ terminator ] agreement, %-11s %-7s %.4f of the pixels within 1/255\n", name.c_str(),
+                  std::string(to_string(shading)).c_str(), fraction);
+      EXPECT_GE(fraction, 0.995) << name << ", " << to_string(shading);
+    }
+  }
 }
 
 // A fine sphere: its facets turn a few degrees at most, and with Phong shading the picture with shadows

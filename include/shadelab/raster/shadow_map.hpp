@@ -24,7 +24,8 @@
 //   3. with a normal-offset bias: each lookup is made at p + k·T·sinθ·ns, ns the shading normal, T the
 //      world size of a texel at p, θ the angle between ns and the light — the receiver moved off the
 //      surface by a texel at grazing light, none at normal incidence, so the map's finite texels never
-//      shadow a curved receiver's own neighbourhood.
+//      shadow a curved receiver's own neighbourhood (curved: a ShadowTriangle whose vertex normals turn
+//      from its facet's; a plane's receiver-plane depth is exact, and its shadows' edges stay put).
 // On smooth low-poly surfaces (a ShadowTriangle given) the test is made, as in the ray back end, at the
 // point of the smooth surface (shading/shadow_terminator.hpp, Hanika 2021) with the smooth tangent plane
 // as the receiver's plane where it faces the light, and step 1 blocks a light only behind both planes.
