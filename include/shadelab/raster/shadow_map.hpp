@@ -13,8 +13,8 @@
 // one-sided planes cast shadows too).
 //
 // The test, as the ray back end decides it (shadow rays from the shading point), per fragment:
-//   1. a light on the far side of the surface's geometric plane (seen from the viewer) is blocked by the
-//      surface itself: visibility 0;
+//   1. a light on the far side of the surface's geometric plane (seen from the viewer) — and, on smooth
+//      surfaces, of the smooth tangent plane too — is blocked by the surface itself: visibility 0;
 //   2. otherwise the fraction of PCF taps that see the point: a 3×3 box of bilinear lookups, i.e. 4×4
 //      texels with weights (1−f, 1, 1, f)/3 per axis, each tap comparing its texel with the depth of the
 //      receiver's plane at that texel's centre (receiver-plane depth: z_win is affine on screen for a
@@ -28,7 +28,7 @@
 //      from its facet's; a plane's receiver-plane depth is exact, and its shadows' edges stay put).
 // On smooth low-poly surfaces (a ShadowTriangle given) the test is made, as in the ray back end, at the
 // point of the smooth surface (shading/shadow_terminator.hpp, Hanika 2021) with the smooth tangent plane
-// as the receiver's plane where it faces the light, and step 1 blocks a light only behind both planes.
+// as the receiver's plane where it faces the light.
 // Results do not depend on the number of threads: the maps are drawn with the pipeline (bit-for-bit for
 // any thread count) and the lookup is a pure function.
 #pragma once

@@ -20,7 +20,8 @@ namespace shadelab {
 // Renders `scene` with settings.lighting and settings.shading, one ray through the centre
 // (x + 0.5, y + 0.5) of every pixel, clipped to the camera's near and far planes like the rasterizer.
 // With settings.shadows, each light's diffuse and specular terms count only where a shadow ray
-// reaches it from the pixel's hit point; its ambient term a_l never is shadowed. Visibility is a
+// reaches it from the pixel's hit point — moved onto the vertex normals' smooth surface wherever vertex
+// normals light it (ShadowOrigin below); its ambient term a_l never is shadowed. Visibility is a
 // property of the pixel's point even where lighting is not: with flat and Gouraud shading a pixel that
 // some light does not reach takes the centroid's (or the vertices', interpolated) colour lit by the
 // lights it does reach. Bit-identical for any settings.threads.
