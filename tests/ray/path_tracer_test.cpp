@@ -200,6 +200,43 @@ TEST(PathTracer, LectureBrdfAtDepthOneEqualsTheRayCasterForEveryLightingModel) {
   }
 }
 
+// Next-event estimation from the smooth surface (ShadowOrigin): a coarse 12 × 6 sphere lit from the side,
+// direct light only, is the ray caster's picture WITHOUT shadows — nothing shadows a convex smooth
+// surface on its lit side, so no facet of the terminator band may drop out.
+TEST(PathTracer, DirectLightOnACoarseSmoothSphereHasNoShadowedFacets) {
+  Scene s = small_scene(48, 36);
+  s.camera.eye = Vec3(0.0f, 0.6f, 4.0f);
+  s.camera.fov_y = 40.0f;
+  s.settings.lighting = LightingModel::lambert;
+  s.settings.shading = ShadingModel::phong;
+  s.settings.max_depth = 1;
+  s.settings.samples_per_pixel = 64;
+  add_object(s, make_sphere(1.0f, 12, 6), add_material(s, Vec3(0.8f)), rotate(10.0f, Vec3(0, 0, 1)));
+  s.lights.push_back(Light{DirectionalLight{Vec3(-1.0f, -0.1f, -0.25f), Vec3(1.0f), 2.0f}});
+  const Image traced = render_path(s, s.settings).image;
+  RenderSettings fine = s.settings;
+  fine.width *= 4;
+  fine.height *= 4;
+  fine.shadows = false;
+  const Image cast_fine = render_ray(s, fine);
+  double sum_traced = 0.0, sum_cast = 0.0;
+  int darker = 0;
+  for (int y = 0; y < traced.height; ++y)
+    for (int x = 0; x < traced.width; ++x) {
+      Vec3 cast(0.0f);
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) cast += cast_fine.at(4 * x + i, 4 * y + j) / 16.0f;
+      sum_traced += traced.at(x, y).g;
+      sum_cast += cast.g;
+      // A pixel that lost most of its light (a silhouette pixel's coverage alone may halve it).
+      darker += traced.at(x, y).g < 0.25f * cast.g - 0.005f;
+    }
+  std::printf("[ direct   ] coarse sphere: ratio of sums %.5f, pixels that lost their light %d\n", sum_traced / sum_cast,
+              darker);
+  EXPECT_NEAR(sum_traced / sum_cast, 1.0, 0.003);
+  EXPECT_EQ(darker, 0);
+}
+
 // An emissive sphere (radiance Le, radius R) at height h over a diffuse floor (albedo ρ), nothing else.
 // A sphere above the horizon gives the irradiance of a point source of intensity πR²·Le, so at
 // distance d and angle θ: E = π·Le·(R/d)²·cosθ and L = (ρ/π)·E = ρ·Le·R²·h/d³. Direct lighting
