@@ -74,6 +74,7 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.samples_per_pixel) s.samples_per_pixel = *o.samples_per_pixel;
   if (o.seed) s.seed = *o.seed;
   if (o.max_depth) s.max_depth = *o.max_depth;
+  if (o.path_brdf) s.path_brdf = parse_or_throw("--path-brdf", *o.path_brdf, parse_path_brdf, "lecture, physical");
   if (o.samples) {
     if (supersampling_grid(*o.samples) == 0)
       throw InputError({}, "--samples",
@@ -195,6 +196,27 @@ PathStats render_path_progressively(const Scene& scene, const RenderSettings& se
   return result.stats;
 }
 
+// The path tracer's own BRDF, as the status line names it.
+std::string path_brdf_name(const RenderSettings& s) {
+  if (s.path_brdf == PathBrdf::lecture) return fmt::format("lecture BRDF ({} lighting)", to_string(s.lighting));
+  return "physical BRDF (Lambert + normalised Phong)";
+}
+
+// What the path tracer does not take from the flags given: the physical BRDF has no lighting model, and
+// every BRDF is evaluated per hit, so Gouraud and flat shading are not what the local back ends draw.
+std::vector<std::string> path_ignored_flags(const SettingsOverrides& given, const RenderSettings& s) {
+  std::vector<std::string> warnings;
+  if (given.lighting && s.path_brdf == PathBrdf::physical)
+    warnings.push_back(fmt::format("the path tracer ignores --lighting {}: its physical BRDF is Lambert + normalised "
+                                   "Phong (--path-brdf lecture uses the lighting model)",
+                                   to_string(s.lighting)));
+  if (given.shading && s.shading == ShadingModel::gouraud)
+    warnings.push_back("the path tracer ignores --shading gouraud: it shades every hit with the interpolated normal, as phong");
+  if (given.shading && s.shading == ShadingModel::flat)
+    warnings.push_back("the path tracer reads --shading flat as the facet's normal at every hit, not one colour per triangle");
+  return warnings;
+}
+
 }  // namespace
 
 int render_command(const RenderOptions& options) {
@@ -208,6 +230,8 @@ int render_command(const RenderOptions& options) {
   std::vector<std::string> warnings = scene.warnings;
   for (std::string& w : texture_warnings(scene, settings)) warnings.push_back(std::move(w));
   for (std::string& w : lighting_warnings(scene, settings)) warnings.push_back(std::move(w));
+  if (settings.backend == Backend::path)
+    for (std::string& w : path_ignored_flags(options.settings, settings)) warnings.push_back(std::move(w));
   if (!options.quiet)
     for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
   const OutputEncoding encoding = encoding_for(image_format_for(options.output), settings.output);
@@ -224,6 +248,10 @@ int render_command(const RenderOptions& options) {
     if (settings.samples > 1) extra = fmt::format(", {} samples per pixel", settings.samples);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The local back ends name their lighting and shading models; the path tracer its BRDF.
+  const std::string models = settings.backend == Backend::path
+                                 ? path_brdf_name(settings)
+                                 : fmt::format("{} lighting, {} shading", to_string(settings.lighting), to_string(settings.shading));
   if (options.json) {
     nlohmann::json report = {{"output", absolute(options.output)},
                              {"width", settings.width},
@@ -231,6 +259,7 @@ int render_command(const RenderOptions& options) {
                              {"lighting", to_string(settings.lighting)},
                              {"shading", to_string(settings.shading)},
                              {"backend", to_string(settings.backend)},
+                             {"models", models},
                              {"triangles", scene.triangle_count()},
                              {"encoding", to_string(encoding)},
                              {"exposure", settings.exposure},
@@ -240,11 +269,9 @@ int render_command(const RenderOptions& options) {
                              {"warnings", warnings}};
     std::printf("%s\n", report.dump().c_str());
   } else if (!options.quiet || stopped) {
-    std::printf("shadelab: %s %s (%dx%d, %s lighting, %s shading, %s, %zu triangles%s, %s, %.2f s)\n",
-                stopped ? "stopped early; wrote" : "wrote", absolute(options.output).c_str(), settings.width,
-                settings.height, std::string(to_string(settings.lighting)).c_str(),
-                std::string(to_string(settings.shading)).c_str(), std::string(to_string(settings.backend)).c_str(),
-                scene.triangle_count(), extra.c_str(),
+    std::printf("shadelab: %s %s (%dx%d, %s, %s, %zu triangles%s, %s, %.2f s)\n", stopped ? "stopped early; wrote" : "wrote",
+                absolute(options.output).c_str(), settings.width, settings.height, models.c_str(),
+                std::string(to_string(settings.backend)).c_str(), scene.triangle_count(), extra.c_str(),
                 encoding == OutputEncoding::linear ? "linear radiance" : "sRGB-encoded", seconds);
   }
   return stopped ? 130 : 0;  // 130: stopped by Ctrl-C, as shells report it
