@@ -230,16 +230,87 @@ int sheet_command(const SheetOptions& options) {
   return 0;
 }
 
+namespace {
+
+// A JSON string literal: quotes, backslashes and control characters escaped.
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    if (ch == '"' || ch == '\\') out += fmt::format("\\{}", ch);
+    else if (static_cast<unsigned char>(ch) < 0x20) out += fmt::format("\\u{:04x}", static_cast<unsigned>(ch));
+    else out += ch;
+  }
+  return out + "\"";
+}
+
+std::string frame_json(const BenchResult& r) {
+  return fmt::format("\"frame_ms\": {{\"median\": {:.3f}, \"min\": {:.3f}, \"max\": {:.3f}}}, \"frames\": {}, "
+                     "\"prepare_ms\": {:.3f}, \"triangles\": {}, \"width\": {}, \"height\": {}",
+                     r.median_ms, r.min_ms, r.max_ms, r.frames, r.prepare_ms, r.triangles, r.width, r.height);
+}
+
+// SCENE loaded once (load_ms), prepared once, its frames timed.
+int bench_scene(const BenchOptions& options) {
+  const auto load_start = std::chrono::steady_clock::now();
+  Scene scene = load_viewed_scene(options.scene, ViewOptions{}, options.settings);
+  const double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - load_start).count();
+  RenderSettings settings = scene.settings;
+  apply_overrides(options.settings, settings);
+  validate_settings(settings);
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
+  const int warmups = options.warmups.value_or(3);
+  const BenchResult r = run_bench_case(BenchCase{options.scene, std::move(scene), settings}, options.frames.value_or(15), warmups);
+  const double rss = peak_rss_mb();
+  const int threads = resolve_threads(settings.threads);
+  if (options.json) {
+    std::printf("{\"scene\": %s, \"backend\": \"%s\", \"lighting\": \"%s\", \"shading\": \"%s\", \"shadows\": %s, "
+                "\"threads\": %d, \"warmups\": %d, %s, \"load_ms\": %.3f, \"peak_rss_mb\": %.1f}\n",
+                json_string(options.scene).c_str(), std::string(to_string(settings.backend)).c_str(),
+                std::string(to_string(settings.lighting)).c_str(), std::string(to_string(settings.shading)).c_str(),
+                settings.shadows ? "true" : "false", threads, warmups, frame_json(r).c_str(), load_ms, rss);
+    return 0;
+  }
+  std::printf("%s: %dx%d, %s lighting, %s shading, %s%s, %zu triangles, %d threads\n", options.scene.c_str(), r.width,
+              r.height, std::string(to_string(settings.lighting)).c_str(), std::string(to_string(settings.shading)).c_str(),
+              std::string(to_string(settings.backend)).c_str(), settings.shadows ? " + shadows" : "", r.triangles, threads);
+  std::printf("frame %.2f ms median (min %.2f, max %.2f) over %d frames after %d warm-ups\n", r.median_ms, r.min_ms,
+              r.max_ms, r.frames, warmups);
+  std::printf("load %.1f ms, prepare %.1f ms, peak memory %.1f MiB\n", load_ms, r.prepare_ms, rss);
+  return 0;
+}
+
+}  // namespace
+
 int bench_command(const BenchOptions& options) {
-  std::printf("%-58s %10s %10s %10s %10s\n", "frame", "triangles", "median ms", "min ms", "max ms");
-  for (BenchCase& c : standard_bench_cases(options.quick)) {
-    c.settings.threads = options.threads;
-    const BenchResult r = run_bench_case(c, options.repetitions);
-    std::printf("%-58s %10zu %10.1f %10.1f %10.1f\n", r.name.c_str(), r.triangles, r.median_ms, r.min_ms, r.max_ms);
+  if (!options.scene.empty()) return bench_scene(options);
+  const int frames = options.frames.value_or(5), warmups = options.warmups.value_or(1);
+  std::vector<BenchCase> cases = standard_bench_cases(options.quick);
+  for (BenchCase& c : cases) {
+    apply_overrides(options.settings, c.settings);
+    validate_settings(c.settings);
+  }
+  if (!options.json)
+    std::printf("%-68s %9s %9s %10s %10s %8s %8s\n", "workload", "triangles", "size", "prepare ms", "median ms", "min ms",
+                "max ms");
+  std::string rows;
+  for (BenchCase& c : cases) {
+    const std::string size = fmt::format("{}x{}", c.settings.width, c.settings.height);
+    const BenchResult r = run_bench_case(std::move(c), frames, warmups);
+    if (options.json) {
+      rows += fmt::format("{}\n  {{\"name\": {}, {}}}", rows.empty() ? "" : ",", json_string(r.name), frame_json(r));
+      continue;
+    }
+    std::printf("%-68s %9zu %9s %10.1f %10.1f %8.1f %8.1f\n", r.name.c_str(), r.triangles, size.c_str(), r.prepare_ms,
+                r.median_ms, r.min_ms, r.max_ms);
     std::fflush(stdout);
   }
-  std::printf("(%d repetitions after a warm-up frame, %d threads)\n", options.repetitions,
-              resolve_threads(options.threads));
+  if (options.json) {
+    std::printf("{\"cases\": [%s\n], \"frames\": %d, \"warmups\": %d, \"cores\": %d, \"peak_rss_mb\": %.1f}\n",
+                rows.c_str(), frames, warmups, resolve_threads(0), peak_rss_mb());
+    return 0;
+  }
+  std::printf("(median of %d frames after %d warm-up, each workload prepared once; all threads = %d; peak memory %.1f MiB)\n",
+              frames, warmups, resolve_threads(0), peak_rss_mb());
   return 0;
 }
 

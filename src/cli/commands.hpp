@@ -74,10 +74,15 @@ int sheet_command(const SheetOptions& options);
 
 int scenes_command();
 
+// `shadelab bench [SCENE]`: SCENE loaded and prepared once, then `frames` frames timed after `warmups`;
+// without SCENE, the named workloads (tools/bench.hpp) as a table.
 struct BenchOptions {
-  int repetitions = 5;
-  bool quick = false;  // a small torus instead of the million-triangle one
-  int threads = 0;
+  std::string scene;               // a scene file, model file or built-in; empty = the named workloads
+  std::optional<int> frames;       // default 15 for SCENE (after 3 warm-ups), 5 per workload (after 1)
+  std::optional<int> warmups;
+  bool quick = false;              // the named workloads at 10k triangles only
+  bool json = false;               // one JSON object on stdout
+  SettingsOverrides settings;      // --backend, --threads, --shading, --shadows ...
 };
 int bench_command(const BenchOptions& options);
 

@@ -129,11 +129,15 @@ int main(int argc, char** argv) {
   app.add_subcommand("scenes", "list the built-in scenes");
 
   shadelab::cli::BenchOptions bench;
-  CLI::App* bench_cmd = app.add_subcommand("bench", "time whole frames: the built-in scenes and the 1080p torus");
-  bench_cmd->add_option("--repetitions", bench.repetitions, "frames timed per case (the median is reported)")
-      ->check(CLI::Range(1, 1000));
-  bench_cmd->add_flag("--quick", bench.quick, "a 4k-triangle torus instead of the million-triangle one");
-  bench_cmd->add_option("--threads", bench.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench", "time frames of a scene prepared once (or, without SCENE, the named workloads as a table)");
+  bench_cmd->add_option("scene", bench.scene, "a .json scene file, a model or a built-in name (default: the named workloads)");
+  optional_option(*bench_cmd, "--frames,--repetitions", bench.frames, "frames timed (the median is reported)")
+      ->check(CLI::Range(1, 100000));
+  optional_option(*bench_cmd, "--warmups", bench.warmups, "untimed frames first")->check(CLI::Range(0, 1000));
+  bench_cmd->add_flag("--quick", bench.quick, "the named workloads at 10k triangles only");
+  bench_cmd->add_flag("--json", bench.json, "print one JSON object");
+  add_settings_flags(*bench_cmd, bench.settings);
 
   std::string info_file;
   CLI::App* info_cmd = app.add_subcommand("info", "print what a model file holds: meshes, triangles, materials, bounds, warnings");

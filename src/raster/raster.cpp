@@ -73,16 +73,10 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Sh
   return render_raster(scene, settings, load_textures(scene), shadow_options);
 }
 
-Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
-                    const ShadowMapOptions& shadow_options) {
-  // Depth is cleared tile by tile as triangles reach it (target.hpp): nothing reads it after the draws
-  // but the coverage below, so the tiles no triangle touched are cleared only for that.
-  RenderTarget target = RenderTarget::with_deferred_depth_clear(settings.width, settings.height, settings.background);
-  const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
-  const Mat4 view_projection = scene.camera.projection(aspect) * scene.camera.view();
-  const std::vector<ShadingLight> lights = prepare_lights(scene.lights);
-  const ShadingContext context = make_shading_context(scene, settings, lights);
+namespace {
 
+// Object indices in range (and, with shadows, every mesh sound: the maps draw each before any is drawn here).
+void validate_objects(const Scene& scene, bool check_meshes) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& object = scene.objects[i];
     const std::string where = "objects[" + std::to_string(i) + "]";
@@ -90,12 +84,37 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Te
       throw InputError(scene.name, where, "mesh index " + std::to_string(object.mesh) + " is out of range");
     if (object.material >= scene.materials.size())
       throw InputError(scene.name, where, "material index " + std::to_string(object.material) + " is out of range");
-    // The shadow maps draw every mesh before any is drawn here, so each must be sound first.
-    if (settings.shadows) validate_mesh_view(MeshView{scene.meshes[object.mesh].positions, {}, {}, scene.meshes[object.mesh].indices});
+    if (check_meshes)
+      validate_mesh_view(MeshView{scene.meshes[object.mesh].positions, {}, {}, scene.meshes[object.mesh].indices});
   }
+}
+
+}  // namespace
+
+ShadowMaps build_scene_shadow_maps(const Scene& scene, int threads, const ShadowMapOptions& shadow_options) {
+  validate_objects(scene, true);
+  return build_shadow_maps(scene, prepare_lights(scene.lights), threads, shadow_options);
+}
+
+Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                    const ShadowMapOptions& shadow_options) {
   // Shadow maps first: every object may shadow every other.
   std::optional<ShadowMaps> maps;
-  if (settings.shadows) maps = build_shadow_maps(scene, lights, settings.threads, shadow_options);
+  if (settings.shadows) maps = build_scene_shadow_maps(scene, settings.threads, shadow_options);
+  return render_raster(scene, settings, textures, maps ? &*maps : nullptr);
+}
+
+Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                    const ShadowMaps* maps) {
+  validate_objects(scene, false);
+  if (!settings.shadows) maps = nullptr;
+  // Depth is cleared tile by tile as triangles reach it (target.hpp): nothing reads it after the draws
+  // but the coverage below, so the tiles no triangle touched are cleared only for that.
+  RenderTarget target = RenderTarget::with_deferred_depth_clear(settings.width, settings.height, settings.background);
+  const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+  const Mat4 view_projection = scene.camera.projection(aspect) * scene.camera.view();
+  const std::vector<ShadingLight> lights = prepare_lights(scene.lights);
+  const ShadingContext context = make_shading_context(scene, settings, lights);
 
   DrawOptions options;
   options.cull = settings.cull;
@@ -118,10 +137,10 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Te
         make_object_uniforms(view_projection, object.transform, context, scene.materials[object.material]);
     const MeshView view = view_of(completed ? *completed : mesh);
     if (textured) {
-      const TextureUniforms t{&object_textures, maps ? &*maps : nullptr, settings.width, settings.height};
+      const TextureUniforms t{&object_textures, maps, settings.width, settings.height};
       draw_textured_object(u, t, settings, view, target, options);
     } else {
-      draw_object(u, settings, view, target, options, maps ? &*maps : nullptr);
+      draw_object(u, settings, view, target, options, maps);
     }
     options.first_primitive_id += static_cast<std::uint32_t>(mesh.triangle_count());
   }

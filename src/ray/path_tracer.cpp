@@ -78,7 +78,7 @@ float brdf_pdf(const Brdf& b, Vec3 n, Vec3 r, Vec3 wi) {
 struct PathTracer {
   const Scene& scene;
   const RenderSettings& settings;
-  WorldGeometry world;
+  const WorldGeometry& world;  // the scene's, built by render_path or prepared once (Renderer)
   std::vector<ShadingLight> lights;
   std::vector<Brdf> front, back;  // per material; back = front without two_sided, but without emission
   // Textures (surface.hpp): the albedo ρd (and ρa, unused here) times the diffuse texel and the vertex
@@ -92,8 +92,8 @@ struct PathTracer {
   std::vector<float> emitter_cdf;
   std::vector<float> emitter_area_pdf;  // per triangle: P(choose it)/area, 0 if it does not emit
 
-  PathTracer(const Scene& s, const RenderSettings& rs)
-      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(lights_for_global_illumination(s.lights))),
+  PathTracer(const Scene& s, const RenderSettings& rs, const WorldGeometry& w)
+      : scene(s), settings(rs), world(w), lights(prepare_lights(lights_for_global_illumination(s.lights))),
         textures(load_textures(s)), differentials(camera_differentials(s.camera, rs.width, rs.height)) {
     for (const Object& o : scene.objects)
       textured_object.push_back(o.mesh < scene.meshes.size() && needs_texturing(textures.of(o.material), scene.meshes[o.mesh]));
@@ -269,9 +269,19 @@ struct PathTracer {
 
 PathResult render_path(const Scene& scene, const RenderSettings& settings, const PathProgress& progress,
                        PathProgressOptions options) {
+  const auto build_start = std::chrono::steady_clock::now();
+  const WorldGeometry world = build_world_geometry(scene, settings.threads);
+  const double world_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
+  PathResult result = render_path(scene, settings, world, progress, options);
+  result.stats.build_seconds += world_seconds;
+  return result;
+}
+
+PathResult render_path(const Scene& scene, const RenderSettings& settings, const WorldGeometry& world,
+                       const PathProgress& progress, PathProgressOptions options) {
   using Clock = std::chrono::steady_clock;
   const auto build_start = Clock::now();
-  const PathTracer tracer(scene, settings);
+  const PathTracer tracer(scene, settings, world);
   const auto start = Clock::now();
 
   PathResult result;

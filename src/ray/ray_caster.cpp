@@ -108,7 +108,7 @@ struct RayCaster {
   const Scene& scene;
   const RenderSettings& settings;
   const TextureSet& textures;
-  WorldGeometry world;
+  const WorldGeometry& world;  // the scene's, built by the caller (render_ray) or prepared once (Renderer)
   std::vector<ShadingLight> lights;
   ShadingContext context;
   Vec3 forward{0.0f, 0.0f, -1.0f};  // the camera's viewing direction, for near/far clipping
@@ -123,8 +123,8 @@ struct RayCaster {
   std::vector<SplitColour> vertex_split_front, vertex_split_back, face_split_front, face_split_back;
   CameraDifferentials differentials;
 
-  RayCaster(const Scene& s, const RenderSettings& rs, const TextureSet& ts)
-      : scene(s), settings(rs), textures(ts), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(s.lights)) {
+  RayCaster(const Scene& s, const RenderSettings& rs, const TextureSet& ts, const WorldGeometry& w)
+      : scene(s), settings(rs), textures(ts), world(w), lights(prepare_lights(s.lights)) {
     context = make_shading_context(scene, settings, lights);
     const Vec3 f = scene.camera.target - scene.camera.eye;
     if (glm::length(f) > 0.0f) forward = glm::normalize(f);
@@ -388,7 +388,12 @@ Image render_ray(const Scene& scene, const RenderSettings& settings) {
 }
 
 Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures) {
-  const RayCaster caster(scene, settings, textures);
+  return render_ray(scene, settings, textures, build_world_geometry(scene, settings.threads));
+}
+
+Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                 const WorldGeometry& world) {
+  const RayCaster caster(scene, settings, textures, world);
   Image image(settings.width, settings.height, settings.background);
   if (settings.transparent) image.alpha.assign(image.pixels.size(), 0.0f);
   const int tiles_x = (settings.width + kTileSize - 1) / kTileSize;

@@ -19,5 +19,14 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Sh
 // The same with textures already loaded (a filter other than trilinear, a model's embedded images).
 Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
                     const ShadowMapOptions& shadow_options = {});
+// The same with the shadow maps already built (build_scene_shadow_maps of this scene's geometry and
+// lights; the camera and materials may have changed since). `maps` is read only with settings.shadows,
+// and must then be given.
+Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                    const ShadowMaps* maps);
+
+// The maps of every enabled light of `scene` (shadow_map.hpp) after checking each object's mesh:
+// they depend on the geometry and the lights, not on the camera, the materials or the picture's size.
+ShadowMaps build_scene_shadow_maps(const Scene& scene, int threads, const ShadowMapOptions& shadow_options = {});
 
 }  // namespace shadelab

@@ -46,6 +46,8 @@
 
 namespace shadelab {
 
+struct WorldGeometry;  // ray/world.hpp
+
 struct PathStats {
   int samples_per_pixel = 0;     // samples done per pixel (fewer than asked if the callback stopped it)
   double seconds = 0.0;          // wall time of the tracing, without the BVH build
@@ -73,5 +75,9 @@ struct PathResult {
 // The callback, if any, is also called once at the end.
 PathResult render_path(const Scene& scene, const RenderSettings& settings, const PathProgress& progress = {},
                        PathProgressOptions options = {});
+// The same with the world geometry already built (build_world_geometry of this scene's meshes and
+// objects); stats.build_seconds then counts the light set-up only.
+PathResult render_path(const Scene& scene, const RenderSettings& settings, const WorldGeometry& world,
+                       const PathProgress& progress = {}, PathProgressOptions options = {});
 
 }  // namespace shadelab

@@ -30,6 +30,10 @@ namespace shadelab {
 Image render_ray(const Scene& scene, const RenderSettings& settings);
 // The same with textures already loaded (a filter other than trilinear, a model's embedded images).
 Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures);
+// The same with the world geometry already built (build_world_geometry of this scene's meshes and
+// objects: the camera, lights and materials may have changed since, not the geometry).
+Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                 const WorldGeometry& world);
 
 // Ray differentials of the camera's primary rays (Igehy 1999), per pixel step in x and y. Perspective:
 // the ray through pixel (x, y) is eye + t·d(x, y) with d = R·(X·tan(fov/2)·aspect, Y·tan(fov/2), −1)

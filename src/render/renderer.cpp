@@ -1,0 +1,203 @@
+// src/render/renderer.cpp — the prepared scene: the per-scene work once, then frames.
+//
+// Supersampling is done here, once, for every back end that takes one sample per pixel (raster, ray):
+// the scene is rendered at s× the width and height, which puts s × s samples on a regular grid inside
+// each pixel (at ((i + ½)/s, (j + ½)/s)), and each s × s block is box-filtered down to one pixel. The
+// path tracer already jitters its samples_per_pixel inside each pixel, so it ignores `samples`.
+#include "shadelab/render/renderer.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <tuple>
+
+#include "shadelab/core/error.hpp"
+#include "shadelab/raster/raster.hpp"
+#include "shadelab/ray/path_tracer.hpp"
+#include "shadelab/ray/ray_caster.hpp"
+#include "shadelab/ray/world.hpp"
+#include "shadelab/render/render.hpp"
+#include "shadelab/shading/texture.hpp"
+
+namespace shadelab {
+namespace {
+
+// The side of the sample grid the back end is given: 1 for the path tracer.
+int grid_side(const RenderSettings& s) { return s.backend == Backend::path ? 1 : supersampling_grid(s.samples); }
+
+// Box filter of s × s blocks. With coverage, colour is averaged over the covered samples only
+// (Σαc / Σα: the edge of a white object on any background stays white, not premultiplied) and
+// coverage is averaged over all of them; a block with no coverage keeps the plain average, the
+// background.
+Image downsample(const Image& big, int s) {
+  const int width = big.width / s, height = big.height / s;
+  Image out(width, height);
+  const bool coverage = big.has_alpha() && big.alpha.size() == big.pixels.size();
+  if (coverage) out.alpha.assign(out.pixels.size(), 0.0f);
+  const double n = static_cast<double>(s) * s;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      DVec3 plain(0.0), covered(0.0);
+      double alpha = 0.0;
+      for (int j = 0; j < s; ++j)
+        for (int i = 0; i < s; ++i) {
+          const std::size_t k = big.index(x * s + i, y * s + j);
+          const DVec3 c(big.pixels[k]);
+          plain += c;
+          if (coverage) {
+            alpha += big.alpha[k];
+            covered += static_cast<double>(big.alpha[k]) * c;
+          }
+        }
+      const std::size_t o = out.index(x, y);
+      out.pixels[o] = Vec3(coverage && alpha > 0.0 ? covered / alpha : plain / n);
+      if (coverage) out.alpha[o] = static_cast<float>(alpha / n);
+    }
+  return out;
+}
+
+void validate_objects(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& object = scene.objects[i];
+    const std::string where = "objects[" + std::to_string(i) + "]";
+    if (object.mesh >= scene.meshes.size())
+      throw InputError(scene.name, where, "mesh index " + std::to_string(object.mesh) + " is out of range");
+    if (object.material >= scene.materials.size())
+      throw InputError(scene.name, where, "material index " + std::to_string(object.material) + " is out of range");
+  }
+}
+
+bool has_normal_map(const Material& m) { return !m.front.normal_map.empty() || !m.back.normal_map.empty(); }
+
+// Per object: whether its material has a normal map and its mesh the uvs to orient one (world.cpp's rule).
+std::vector<bool> normal_mapped_objects(const Scene& scene) {
+  std::vector<bool> mapped;
+  for (const Object& o : scene.objects) {
+    const Mesh& mesh = scene.meshes[o.mesh];
+    mapped.push_back(has_normal_map(scene.materials[o.material]) && !mesh.uvs.empty() &&
+                     mesh.uvs.size() == mesh.positions.size());
+  }
+  return mapped;
+}
+
+auto texture_fields(const SurfaceMaterial& s) { return std::tie(s.diffuse_map, s.bump_map, s.bump_scale, s.normal_map); }
+
+bool same_textures(const std::vector<Material>& a, const std::vector<Material>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (texture_fields(a[i].front) != texture_fields(b[i].front) || texture_fields(a[i].back) != texture_fields(b[i].back))
+      return false;
+  return true;
+}
+
+}  // namespace
+
+struct Renderer::Prepared {
+  Scene scene;
+  TextureSet textures;
+  std::optional<WorldGeometry> world;
+  std::optional<ShadowMaps> shadow_maps;
+  PreparationCounts counts;
+
+  // Smooth normals where a mesh has none, tangents where a normal-mapped object's mesh has none: what
+  // the back ends would each do per frame, done here once (the same functions, so the same numbers).
+  void complete_meshes() {
+    std::vector<bool> wants_tangents(scene.meshes.size(), false);
+    const std::vector<bool> mapped = normal_mapped_objects(scene);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+      if (mapped[i]) wants_tangents[scene.objects[i].mesh] = true;
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+      Mesh& mesh = scene.meshes[m];
+      if (mesh.normals.size() != mesh.positions.size()) compute_smooth_normals(mesh);
+      if (wants_tangents[m] && mesh.tangents.size() != mesh.positions.size()) compute_tangents(mesh);
+    }
+    ++counts.mesh_completions;
+  }
+
+  void load() {
+    textures = load_textures(scene);
+    ++counts.texture_loads;
+  }
+
+  const WorldGeometry& world_geometry(int threads) {
+    if (!world) {
+      world = build_world_geometry(scene, threads);
+      ++counts.world_builds;
+    }
+    return *world;
+  }
+
+  const ShadowMaps& maps(int threads) {
+    if (!shadow_maps) {
+      shadow_maps = build_scene_shadow_maps(scene, threads);
+      ++counts.shadow_map_builds;
+    }
+    return *shadow_maps;
+  }
+
+  Image render_once(const RenderSettings& settings) {
+    switch (settings.backend) {
+      case Backend::raster:
+        return render_raster(scene, settings, textures, settings.shadows ? &maps(settings.threads) : nullptr);
+      case Backend::ray: return render_ray(scene, settings, textures, world_geometry(settings.threads));
+      case Backend::path: return render_path(scene, settings, world_geometry(settings.threads)).image;
+    }
+    return {};
+  }
+};
+
+Renderer::Renderer(Scene scene) : p_(std::make_unique<Prepared>()) {
+  p_->scene = std::move(scene);
+  validate_objects(p_->scene);
+  p_->complete_meshes();
+  p_->load();
+}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+const Scene& Renderer::scene() const { return p_->scene; }
+const PreparationCounts& Renderer::preparation_counts() const { return p_->counts; }
+
+void Renderer::set_camera(const Camera& camera) { p_->scene.camera = camera; }
+
+void Renderer::set_lights(std::vector<Light> lights) {
+  p_->scene.lights = std::move(lights);
+  p_->shadow_maps.reset();
+}
+
+void Renderer::set_materials(std::vector<Material> materials) {
+  if (materials.size() != p_->scene.materials.size())
+    throw InputError(p_->scene.name, "materials",
+                     "a prepared scene keeps its " + std::to_string(p_->scene.materials.size()) + " materials; got " +
+                         std::to_string(materials.size()));
+  const std::vector<bool> mapped_before = normal_mapped_objects(p_->scene);
+  const bool reload = !same_textures(p_->scene.materials, materials);
+  p_->scene.materials = std::move(materials);
+  // World geometry carries tangents only while some object is normal-mapped (world.cpp).
+  if (normal_mapped_objects(p_->scene) != mapped_before) {
+    p_->complete_meshes();
+    p_->world.reset();
+  }
+  if (reload) p_->load();
+}
+
+void Renderer::prepare(const RenderSettings& settings) {
+  validate_settings(settings);
+  if (settings.backend != Backend::raster) p_->world_geometry(settings.threads);
+  else if (settings.shadows) p_->maps(settings.threads);
+}
+
+Image Renderer::render(const RenderSettings& settings) {
+  validate_settings(settings);
+  const int s = grid_side(settings);
+  if (s == 1) return p_->render_once(settings);
+  RenderSettings big = settings;
+  big.width *= s;
+  big.height *= s;
+  big.samples = 1;
+  return downsample(p_->render_once(big), s);
+}
+
+}  // namespace shadelab
