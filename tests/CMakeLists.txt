@@ -24,6 +24,7 @@ foreach(module core image scene shading raster ray render cli tools)
 endforeach()
 if(TARGET shadelab_tests_cli)
   add_dependencies(shadelab_tests_cli shadelab_cli)  # the CLI tests run the real binary
+  target_link_libraries(shadelab_tests_cli PRIVATE nlohmann_json::nlohmann_json)  # `bench --json` is parsed
 endif()
 
 # Debian's assimp-testmodels corpus through the real binary, one process per file under `timeout`

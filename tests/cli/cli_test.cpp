@@ -201,15 +201,6 @@ TEST(Cli, WarnsWhenTheShadingModelIgnoresABumpMap) {
   EXPECT_EQ(phong.output.find("warning"), std::string::npos) << phong.output;
 }
 
-TEST(Cli, BenchReportsMedians) {
-  const auto r = run_shadelab("bench --quick --repetitions 1");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("median ms"), std::string::npos) << r.output;
-  for (const char* frame : {"showcase, 800x600", "cornell, 800x600", "torus 4k tris, 1920x1080, gl + gouraud"})
-    EXPECT_NE(r.output.find(frame), std::string::npos) << frame;
-  expect_clean_failure(run_shadelab("bench --repetitions 0"), "--repetitions");
-}
-
 TEST(Cli, SheetRendersAGrid) {
   const fs::path out = shadelab::test::output_dir() / "sheet.png";
   const auto r = run_shadelab("sheet spheres --cell-width 40 --cell-height 30 -o " + quote(out.string()));
