@@ -4,10 +4,11 @@ add_executable(shadelab_bench render_bench.cpp)
 target_link_libraries(shadelab_bench PRIVATE shadelab benchmark::benchmark_main)
 shadelab_warnings(shadelab_bench)
 
-# The same frame through Mesa's llvmpipe (OSMesa), side by side with shadelab's rasterizer.
+# The benchmark scene through Mesa's llvmpipe (OSMesa, a GLSL program), side by side with shadelab's
+# prepared Renderer in one run (docs/performance.md). An optional extra: built only where OSMesa is.
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 if(OSMESA_FOUND)
   add_executable(shadelab_bench_llvmpipe llvmpipe_bench.cpp)
-  target_link_libraries(shadelab_bench_llvmpipe PRIVATE shadelab benchmark::benchmark_main PkgConfig::OSMESA)
+  target_link_libraries(shadelab_bench_llvmpipe PRIVATE shadelab PkgConfig::OSMESA)
   shadelab_warnings(shadelab_bench_llvmpipe)
 endif()
