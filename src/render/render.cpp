@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "shadelab/core/error.hpp"
-#include "shadelab/render/renderer.hpp"
 
 namespace shadelab {
 namespace {
@@ -38,9 +37,6 @@ void validate_settings(const RenderSettings& s) {
                      s.width, s.height, s.samples, big_w, big_h, kMaxImageSide, kMaxSupersampledPixels));
 }
 
-Image render(const Scene& scene, const RenderSettings& settings) {
-  validate_settings(settings);  // before the preparation: a bad size fails at once
-  return Renderer(scene).render(settings);
-}
+// render(scene, settings) is in renderer.cpp: a Renderer borrowing the scene for one frame.
 
 }  // namespace shadelab

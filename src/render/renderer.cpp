@@ -93,7 +93,10 @@ bool same_textures(const std::vector<Material>& a, const std::vector<Material>& 
 }  // namespace
 
 struct Renderer::Prepared {
-  Scene scene;
+  // The scene the frames draw: `owned`, or for the one-shot render() the caller's own where its meshes
+  // need no completion (no copy of a million triangles for one frame).
+  Scene owned;
+  const Scene* scene = &owned;
   TextureSet textures;
   std::optional<WorldGeometry> world;
   std::optional<ShadowMaps> shadow_maps;
@@ -102,26 +105,43 @@ struct Renderer::Prepared {
   // Smooth normals where a mesh has none, tangents where a normal-mapped object's mesh has none: what
   // the back ends would each do per frame, done here once (the same functions, so the same numbers).
   void complete_meshes() {
-    std::vector<bool> wants_tangents(scene.meshes.size(), false);
-    const std::vector<bool> mapped = normal_mapped_objects(scene);
-    for (std::size_t i = 0; i < scene.objects.size(); ++i)
-      if (mapped[i]) wants_tangents[scene.objects[i].mesh] = true;
-    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-      Mesh& mesh = scene.meshes[m];
+    std::vector<bool> wants_tangents(scene->meshes.size(), false);
+    const std::vector<bool> mapped = normal_mapped_objects(*scene);
+    for (std::size_t i = 0; i < scene->objects.size(); ++i)
+      if (mapped[i]) wants_tangents[scene->objects[i].mesh] = true;
+    const auto incomplete = [&](const Mesh& mesh, std::size_t m) {
+      return mesh.normals.size() != mesh.positions.size() || (wants_tangents[m] && mesh.tangents.size() != mesh.positions.size());
+    };
+    for (std::size_t m = 0; m < scene->meshes.size(); ++m) {
+      if (!incomplete(scene->meshes[m], m)) continue;
+      if (scene != &owned) {  // a borrowed scene is copied before it is changed
+        owned = *scene;
+        scene = &owned;
+      }
+      Mesh& mesh = owned.meshes[m];
       if (mesh.normals.size() != mesh.positions.size()) compute_smooth_normals(mesh);
       if (wants_tangents[m] && mesh.tangents.size() != mesh.positions.size()) compute_tangents(mesh);
     }
     ++counts.mesh_completions;
   }
 
+  // The scene to edit: the caller's borrowed one is copied first.
+  Scene& editable() {
+    if (scene != &owned) {
+      owned = *scene;
+      scene = &owned;
+    }
+    return owned;
+  }
+
   void load() {
-    textures = load_textures(scene);
+    textures = load_textures(*scene);
     ++counts.texture_loads;
   }
 
   const WorldGeometry& world_geometry(int threads) {
     if (!world) {
-      world = build_world_geometry(scene, threads);
+      world = build_world_geometry(*scene, threads);
       ++counts.world_builds;
     }
     return *world;
@@ -129,7 +149,7 @@ struct Renderer::Prepared {
 
   const ShadowMaps& maps(int threads) {
     if (!shadow_maps) {
-      shadow_maps = build_scene_shadow_maps(scene, threads);
+      shadow_maps = build_scene_shadow_maps(*scene, threads);
       ++counts.shadow_map_builds;
     }
     return *shadow_maps;
@@ -138,45 +158,58 @@ struct Renderer::Prepared {
   Image render_once(const RenderSettings& settings) {
     switch (settings.backend) {
       case Backend::raster:
-        return render_raster(scene, settings, textures, settings.shadows ? &maps(settings.threads) : nullptr);
-      case Backend::ray: return render_ray(scene, settings, textures, world_geometry(settings.threads));
-      case Backend::path: return render_path(scene, settings, world_geometry(settings.threads)).image;
+        return render_raster(*scene, settings, textures, settings.shadows ? &maps(settings.threads) : nullptr);
+      case Backend::ray: return render_ray(*scene, settings, textures, world_geometry(settings.threads));
+      case Backend::path: return render_path(*scene, settings, world_geometry(settings.threads)).image;
     }
     return {};
   }
 };
 
 Renderer::Renderer(Scene scene) : p_(std::make_unique<Prepared>()) {
-  p_->scene = std::move(scene);
-  validate_objects(p_->scene);
+  p_->owned = std::move(scene);
+  validate_objects(p_->owned);
   p_->complete_meshes();
   p_->load();
+}
+
+Renderer::Renderer(const Scene* borrowed) : p_(std::make_unique<Prepared>()) {
+  p_->scene = borrowed;
+  validate_objects(*borrowed);
+  p_->complete_meshes();
+  p_->load();
+}
+
+Image render(const Scene& scene, const RenderSettings& settings) {
+  validate_settings(settings);  // before the preparation: a bad size fails at once
+  return Renderer(&scene).render(settings);
 }
 
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
-const Scene& Renderer::scene() const { return p_->scene; }
+const Scene& Renderer::scene() const { return *p_->scene; }
 const PreparationCounts& Renderer::preparation_counts() const { return p_->counts; }
 
-void Renderer::set_camera(const Camera& camera) { p_->scene.camera = camera; }
+void Renderer::set_camera(const Camera& camera) { p_->editable().camera = camera; }
 
 void Renderer::set_lights(std::vector<Light> lights) {
-  p_->scene.lights = std::move(lights);
+  p_->editable().lights = std::move(lights);
   p_->shadow_maps.reset();
 }
 
 void Renderer::set_materials(std::vector<Material> materials) {
-  if (materials.size() != p_->scene.materials.size())
-    throw InputError(p_->scene.name, "materials",
-                     "a prepared scene keeps its " + std::to_string(p_->scene.materials.size()) + " materials; got " +
+  Scene& scene = p_->editable();
+  if (materials.size() != scene.materials.size())
+    throw InputError(scene.name, "materials",
+                     "a prepared scene keeps its " + std::to_string(scene.materials.size()) + " materials; got " +
                          std::to_string(materials.size()));
-  const std::vector<bool> mapped_before = normal_mapped_objects(p_->scene);
-  const bool reload = !same_textures(p_->scene.materials, materials);
-  p_->scene.materials = std::move(materials);
+  const std::vector<bool> mapped_before = normal_mapped_objects(scene);
+  const bool reload = !same_textures(scene.materials, materials);
+  scene.materials = std::move(materials);
   // World geometry carries tangents only while some object is normal-mapped (world.cpp).
-  if (normal_mapped_objects(p_->scene) != mapped_before) {
+  if (normal_mapped_objects(scene) != mapped_before) {
     p_->complete_meshes();
     p_->world.reset();
   }

@@ -62,6 +62,10 @@ class Renderer {
   const PreparationCounts& preparation_counts() const;
 
  private:
+  // render()'s: the frame draws `scene` itself, copied only where a mesh needs completing or an edit comes.
+  explicit Renderer(const Scene* scene);
+  friend Image render(const Scene& scene, const RenderSettings& settings);
+
   struct Prepared;
   std::unique_ptr<Prepared> p_;
 };
