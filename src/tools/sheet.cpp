@@ -6,7 +6,7 @@
 
 #include <stb_easy_font.h>
 
-#include "shadelab/render/render.hpp"
+#include "shadelab/render/renderer.hpp"
 
 namespace shadelab {
 
@@ -29,12 +29,13 @@ Image make_comparison_sheet(const Scene& scene, const RenderSettings& settings, 
   const int columns = static_cast<int>(layout.shading.size());
   const int rows = static_cast<int>(layout.lighting.size());
   Image sheet(columns * cell_w, rows * (cell_h + label_h), Vec3(0.02f));
+  Renderer renderer(scene);  // one preparation (BVH, shadow maps, textures) for every cell
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < columns; ++c) {
       RenderSettings cell = settings;
       cell.lighting = layout.lighting[static_cast<std::size_t>(r)];
       cell.shading = layout.shading[static_cast<std::size_t>(c)];
-      const Image image = render(scene, cell);
+      const Image image = renderer.render(cell);
       const int ox = c * cell_w, oy = r * (cell_h + label_h) + label_h;
       for (int y = 0; y < cell_h; ++y)
         for (int x = 0; x < cell_w; ++x) sheet.at(ox + x, oy + y) = image.at(x, y);
