@@ -13,7 +13,8 @@
 // glDrawElements and glFinish.
 //
 // shadelab's side: Renderer::prepare once, then render(settings) per frame (a linear float image).
-// Both: 1920x1080, 3 warm-up frames, then the median (and min) of 15 timed frames; all cores (llvmpipe's
+// Both: 1920x1080, 3 warm-up frames, then the median of 15 timed frames, the two renderers' frames
+// alternating (so that both see the same load on a shared machine); all cores (llvmpipe's
 // LP_NUM_THREADS defaults to the core count, shadelab's threads = 0). Each row also checks that the two
 // pictures agree: the share of pixels whose 8-bit values (round(255·c) of the linear colour, as GL
 // writes it) differ by more than 8 in some channel.
@@ -36,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include "shadelab/core/parallel.hpp"
 #include "shadelab/image/io.hpp"
 #include "shadelab/render/renderer.hpp"
 #include "shadelab/shading/lighting.hpp"
@@ -52,22 +54,44 @@ struct Timing {
   double median_ms = 0.0, min_ms = 0.0;
 };
 
-template <class Frame>
-Timing time_frames(int warmups, int frames, Frame&& frame) {
-  for (int i = 0; i < warmups; ++i) frame();
-  std::vector<double> ms;
-  for (int i = 0; i < frames; ++i) {
-    const auto start = Clock::now();
-    frame();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-  }
+double median(std::vector<double> ms) {
   std::sort(ms.begin(), ms.end());
   const std::size_t n = ms.size();
-  return Timing{n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]), ms.front()};
+  return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
 }
 
-// Each stage starts "#version 330 core" and "#define PER_VERTEX 0 or 1" (Phong or Gouraud), then the gl
-// equation (world space: the lights and the eye are given in world coordinates), then its main().
+// `warmups` untimed frames of each, then `frames` timed frames of each, alternately: on a machine
+// shared with other work both renderers see the same load, which a run of one then the other does not.
+template <class A, class B>
+std::pair<Timing, Timing> time_interleaved(int warmups, int frames, A&& a, B&& b) {
+  for (int i = 0; i < warmups; ++i) {
+    a();
+    b();
+  }
+  std::vector<double> ms_a, ms_b;
+  const auto timed = [](auto&& frame, std::vector<double>& out) {
+    const auto start = Clock::now();
+    frame();
+    out.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  };
+  for (int i = 0; i < frames; ++i) {
+    timed(a, ms_a);
+    timed(b, ms_b);
+  }
+  return {Timing{median(ms_a), *std::min_element(ms_a.begin(), ms_a.end())},
+          Timing{median(ms_b), *std::min_element(ms_b.begin(), ms_b.end())}};
+}
+
+std::string load_average() {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  if (!f) return "unknown";
+  char text[64] = {};
+  const bool ok = std::fgets(text, sizeof text, f) != nullptr;
+  std::fclose(f);
+  std::string s = ok ? text : "unknown";
+  return s.substr(0, s.find(' ', s.find(' ', s.find(' ') + 1) + 1));
+}
+
 const char* kLighting = R"(
 uniform int light_count;
 uniform vec3 light_position[8];
@@ -320,8 +344,9 @@ int main(int argc, char** argv) {
   try {
     LlvmpipeGlsl gl;
     std::printf("The benchmark torus at %dx%d: shadelab's prepared Renderer against %s (GLSL program),\n"
-                "median of %d frames after %d warm-ups, all cores; 'differ' = share of pixels more than 8/255 apart\n",
-                kWidth, kHeight, gl.version().c_str(), frames, kWarmups);
+                "median of %d frames each (alternately) after %d warm-ups, all %d cores, load average %s;\n"
+                "'differ' = share of pixels more than 8/255 apart\n",
+                kWidth, kHeight, gl.version().c_str(), frames, kWarmups, resolve_threads(0), load_average().c_str());
     std::printf("%-10s %-8s %-7s %12s %12s %7s %8s\n", "triangles", "shading", "lights", "shadelab ms", "llvmpipe ms",
                 "ratio", "differ");
     for (const TorusSize& size : kBenchTorusSizes) {
@@ -334,11 +359,11 @@ int main(int argc, char** argv) {
           settings.threads = 0;
           settings.output = OutputEncoding::linear;
           gl.setup(scene, settings, size.segments_u, size.segments_v);
-          const Timing peer = time_frames(kWarmups, frames, [&] { gl.frame(); });
           Renderer renderer(scene);
           renderer.prepare(settings);
           Image ours;
-          const Timing shadelab = time_frames(kWarmups, frames, [&] { ours = renderer.render(settings); });
+          const auto [shadelab, peer] =
+              time_interleaved(kWarmups, frames, [&] { ours = renderer.render(settings); }, [&] { gl.frame(); });
           const std::vector<unsigned char> theirs = gl.rgb();
           std::printf("%-10s %-8s %-7d %12.1f %12.1f %7.2f %7.2f%%\n", size.name, std::string(to_string(shading)).c_str(),
                       lights, shadelab.median_ms, peer.median_ms, shadelab.median_ms / peer.median_ms,
