@@ -309,7 +309,7 @@ int bench_command(const BenchOptions& options) {
                 rows.c_str(), frames, warmups, resolve_threads(0), peak_rss_mb());
     return 0;
   }
-  std::printf("(median of %d frames after %d warm-up, each workload prepared once; all threads = %d; peak memory %.1f MiB)\n",
+  std::printf("(median of the frames timed: %d per workload after %d warm-up; each prepared once; all threads = %d; peak memory %.1f MiB)\n",
               frames, warmups, resolve_threads(0), peak_rss_mb());
   return 0;
 }
