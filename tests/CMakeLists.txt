@@ -26,6 +26,7 @@ if(TARGET shadelab_tests_cli)
   # The CLI tests run the real binaries: the shadelab command and the example programs.
   add_dependencies(shadelab_tests_cli shadelab_cli lecture_shader)
   target_compile_definitions(shadelab_tests_cli PRIVATE SHADELAB_LECTURE_SHADER="$<TARGET_FILE:lecture_shader>")
+  target_link_libraries(shadelab_tests_cli PRIVATE nlohmann_json::nlohmann_json)  # `bench --json` is parsed
 endif()
 
 # Debian's assimp-testmodels corpus through the real binary, one process per file under `timeout`
