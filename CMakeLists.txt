@@ -12,6 +12,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(SHADELAB_BUILD_TESTS "Build the test suite" ON)
 option(SHADELAB_BUILD_BENCH "Build the benchmarks" ON)
+option(SHADELAB_WITH_EMBREE "Use Embree (libembree-dev) as the ray back ends' default accelerator where it is installed" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -30,6 +31,16 @@ find_package(assimp CONFIG REQUIRED)
 find_package(tinyexr CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Optional: without it the ray back ends use the project's own BVH only (`--accel bvh`).
+set(SHADELAB_HAVE_EMBREE OFF)
+if(SHADELAB_WITH_EMBREE)
+  find_package(embree 3 CONFIG QUIET)
+  if(embree_FOUND)
+    set(SHADELAB_HAVE_EMBREE ON)
+  else()
+    message(STATUS "Embree not found (libembree-dev): the ray back ends use the project's own BVH only")
+  endif()
+endif()
 
 include(cmake/ShadelabModule.cmake)
 
@@ -42,6 +53,10 @@ shadelab_module(scene   PUBLIC_DEPS shadelab_core shadelab_image
 shadelab_module(shading PUBLIC_DEPS shadelab_core shadelab_scene shadelab_image)
 shadelab_module(raster  PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
 shadelab_module(ray     PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
+if(SHADELAB_HAVE_EMBREE)
+  target_link_libraries(shadelab_ray PRIVATE embree)
+  target_compile_definitions(shadelab_ray PRIVATE SHADELAB_HAVE_EMBREE)
+endif()
 shadelab_module(render  PUBLIC_DEPS shadelab_core shadelab_image shadelab_scene shadelab_raster shadelab_ray)
 shadelab_module(tools   PUBLIC_DEPS shadelab_render PRIVATE_DEPS PkgConfig::STB)
 

@@ -11,3 +11,8 @@ if(OSMESA_FOUND)
   target_link_libraries(shadelab_bench_llvmpipe PRIVATE shadelab benchmark::benchmark_main PkgConfig::OSMESA)
   shadelab_warnings(shadelab_bench_llvmpipe)
 endif()
+
+# Embree and the own BVH on the benchmark torus: build, ray kernel and whole ray-cast frames (plain main).
+add_executable(shadelab_ray_accel_bench ray_accel_bench.cpp)
+target_link_libraries(shadelab_ray_accel_bench PRIVATE shadelab)
+shadelab_warnings(shadelab_ray_accel_bench)

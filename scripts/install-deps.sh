@@ -10,6 +10,7 @@ packages=(
   assimp-testmodels   # a corpus of real model files from many tools, for the loader tests
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev   # the OpenGL reference for the gl model's tests (Mesa's off-screen GL)
+  libembree-dev    # Embree, the ray back ends' default accelerator (the build works without it)
 )
 
 missing=()

@@ -14,6 +14,7 @@
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/image/io.hpp"
+#include "shadelab/ray/embree_accel.hpp"
 #include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/render/render.hpp"
 #include "shadelab/scene/load.hpp"
@@ -62,6 +63,11 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path");
   if (o.cull) s.cull = parse_or_throw("--cull", *o.cull, parse_cull_mode, "none, back");
   if (o.encoding) s.output = parse_or_throw("--encoding", *o.encoding, parse_output_encoding, "srgb, linear");
+  if (o.accelerator) {
+    s.accelerator = parse_or_throw("--accel", *o.accelerator, parse_accelerator, "embree, bvh");
+    if (s.accelerator == Accelerator::embree && !embree_available())
+      throw InputError({}, "--accel", "embree is not built into this shadelab (install libembree-dev and rebuild); use --accel bvh");
+  }
   if (o.ambient) s.ambient = *o.ambient;
   if (o.background) s.background = *o.background;
   if (o.local_viewer) s.local_viewer = *o.local_viewer;

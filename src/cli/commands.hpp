@@ -26,7 +26,7 @@ struct SettingsOverrides {
   std::optional<int> width, height, threads, samples_per_pixel, max_depth, samples;
   std::optional<std::uint64_t> seed;
   std::optional<bool> shadows, transparent;
-  std::optional<std::string> lighting, shading, backend, cull, encoding;
+  std::optional<std::string> lighting, shading, backend, cull, encoding, accelerator;
   std::optional<Vec3> ambient, background;
   std::optional<bool> local_viewer, two_sided;
   std::optional<float> exposure;

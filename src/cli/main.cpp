@@ -69,6 +69,9 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
   optional_option(app, "--exposure", s.exposure, "exposure in stops (values scaled by 2^EV)")
       ->check(kFinite & CLI::Range(-64.0f, 64.0f));
   optional_option(app, "--threads", s.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  optional_option(app, "--accel", s.accelerator,
+                  "ray and path back ends: embree (the default where it is built in) or bvh (the project's own)")
+      ->check(CLI::IsMember({"embree", "bvh"}));
   app.add_flag_function("--shadows,!--no-shadows", [&s](std::int64_t n) { s.shadows = n > 0; },
                         "cast shadows (shadow rays / shadow maps); off by default, as in OpenGL");
   optional_option(app, "--spp", s.samples_per_pixel, "path tracer: samples per pixel")->check(CLI::Range(1, 1 << 20));

@@ -1,12 +1,16 @@
 // src/ray/bvh.cpp — building and traversing the BVH, and the brute-force oracle.
 //
 // Owns: the binned SAH build (parallel over subtrees near the root), flattening into depth-first
-// LinearBVHNodes, and the stack traversal. Must not touch: shading, scenes, threads other than through
+// LinearBVHNodes, their collapse into 4-wide nodes, and the stack traversal of those. Must not touch: shading, scenes, threads other than through
 // parallel_for.
 #include "shadelab/ray/bvh.hpp"
 
 #include <algorithm>
 #include <array>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "shadelab/core/parallel.hpp"
 
@@ -17,7 +21,9 @@ constexpr int kBins = 16;
 constexpr std::size_t kMaxLeafTriangles = 8;
 // A subtree this large is worth building on its own thread.
 constexpr std::size_t kParallelSubtree = 16384;
-constexpr int kStackSize = 128;
+// A wide node pushes at most 3 more entries than it pops, and the wide tree is no deeper than the
+// binary one (at most kMaxSahDepth + 32 levels): 4 per level is ample.
+constexpr int kStackSize = 4 * 128;
 // Below this depth SAH splits give way to median splits, which bound the rest of the tree's depth by
 // log2(n) so that the traversal stack can never overflow.
 constexpr int kMaxSahDepth = 64;
@@ -225,37 +231,149 @@ Bvh::Bvh(std::span<const WorldTriangle> triangles, int threads) {
     triangles_[i] = triangles[prims[i].index];
     ids_[i] = prims[i].index;
   }
+  wide_.reserve(nodes_.size() / 2 + 1);
+  collapse(0);
 }
 
-// Front-to-back traversal with an explicit stack (pbrt-v4, BVHAggregate::Intersect): the child on the
-// near side of the split axis first, so the far one is often culled by the shrinking t_max.
-// `leaf(i, t_max)` tests triangle i and may shrink t_max; it returns true to end the traversal.
-template <class Leaf>
-void Bvh::traverse(const Ray& ray, float& t_max, Leaf&& leaf) const {
-  if (nodes_.empty()) return;
-  const BoxRay box_ray(ray);
-  std::uint32_t stack[kStackSize];
-  int top = 0;
-  std::uint32_t current = 0;
-  for (;;) {
-    const LinearBVHNode& node = nodes_[current];
-    if (intersect_box(box_ray, node.bounds, ray.t_min, t_max)) {
-      if (node.triangle_count > 0) {
-        for (std::uint32_t i = node.offset; i < node.offset + node.triangle_count; ++i)
-          if (leaf(i, t_max)) return;
-        if (top == 0) break;
-        current = stack[--top];
-      } else if (box_ray.negative[node.split_axis]) {
-        stack[top++] = current + 1;
-        current = node.offset;
-      } else {
-        stack[top++] = node.offset;
-        current = current + 1;
-      }
-    } else {
-      if (top == 0) break;
-      current = stack[--top];
+namespace {
+
+float box_area(const LinearBVHNode& n) {
+  const Vec3 d = n.bounds[1] - n.bounds[0];
+  return 2.0f * (d.x * d.y + d.y * d.z + d.z * d.x);
+}
+
+// The ray as the 4-wide slab test reads it: origin, 1/d and which plane comes first, per axis.
+struct WideBoxRay {
+  float origin[3], inv_direction[3];
+  int negative[3];
+  explicit WideBoxRay(const BoxRay& r) {
+    for (int k = 0; k < 3; ++k) {
+      origin[k] = r.origin[k];
+      inv_direction[k] = r.inv_direction[k];
+      negative[k] = r.negative[k];
     }
+  }
+};
+
+// intersect_box (intersect.hpp) on the four slots of `node` at once, with the very same operations
+// in the same order, so a slot is hit exactly when the scalar test would hit its box. Returns a bit
+// per hit slot and each slot's entry distance in t_enter.
+inline unsigned intersect_boxes(const WideBoxRay& r, const WideBVHNode& node, float t_min, float t_max, float t_enter[4]) {
+  constexpr float grow = 1.0f + 2.0f * rounding_gamma(3);
+#if defined(__SSE2__)
+  __m128 t0 = _mm_set1_ps(t_min), t1 = _mm_set1_ps(t_max);
+  for (int k = 0; k < 3; ++k) {
+    const __m128 lower = _mm_load_ps(node.lower[k]), upper = _mm_load_ps(node.upper[k]);
+    const __m128 o = _mm_set1_ps(r.origin[k]), inv = _mm_set1_ps(r.inv_direction[k]);
+    const __m128 near = _mm_mul_ps(_mm_sub_ps(r.negative[k] ? upper : lower, o), inv);
+    const __m128 far = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(r.negative[k] ? lower : upper, o), inv), _mm_set1_ps(grow));
+    t0 = _mm_max_ps(near, t0);  // near > t0 ? near : t0 (a NaN leaves t0)
+    t1 = _mm_min_ps(far, t1);   // far < t1 ? far : t1
+  }
+  _mm_storeu_ps(t_enter, t0);
+  return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, t1)));
+#else
+  unsigned hits = 0;
+  for (int i = 0; i < 4; ++i) {
+    float t0 = t_min, t1 = t_max;
+    for (int k = 0; k < 3; ++k) {
+      const float near = ((r.negative[k] ? node.upper : node.lower)[k][i] - r.origin[k]) * r.inv_direction[k];
+      const float far = ((r.negative[k] ? node.lower : node.upper)[k][i] - r.origin[k]) * r.inv_direction[k] * grow;
+      t0 = near > t0 ? near : t0;
+      t1 = far < t1 ? far : t1;
+    }
+    t_enter[i] = t0;
+    if (t0 <= t1) hits |= 1u << i;
+  }
+  return hits;
+#endif
+}
+
+}  // namespace
+
+// Collapses the binary subtree at `binary_node` into wide nodes (Embree's BVH4 from a BVH2): the node's
+// children become slots, and while a slot is free the inner child with the largest surface area is
+// replaced by its two children. Returns the wide node's index.
+std::uint32_t Bvh::collapse(std::uint32_t binary_node) {
+  const auto me = static_cast<std::uint32_t>(wide_.size());
+  wide_.emplace_back();
+  std::array<std::uint32_t, 4> slots{};
+  int used = 0;
+  const LinearBVHNode& root = nodes_[binary_node];
+  if (root.triangle_count > 0) {
+    slots[used++] = binary_node;  // a whole tree that is one leaf
+  } else {
+    slots[used++] = binary_node + 1;
+    slots[used++] = root.offset;
+  }
+  while (used < 4) {
+    int widest = -1;
+    for (int i = 0; i < used; ++i)
+      if (nodes_[slots[i]].triangle_count == 0 && (widest < 0 || box_area(nodes_[slots[i]]) > box_area(nodes_[slots[widest]])))
+        widest = i;
+    if (widest < 0) break;
+    const std::uint32_t opened = slots[widest];
+    slots[widest] = opened + 1;
+    slots[used++] = nodes_[opened].offset;
+  }
+  std::array<std::uint32_t, 4> child{};
+  for (int i = 0; i < used; ++i) {
+    const LinearBVHNode& n = nodes_[slots[i]];
+    child[i] = n.triangle_count > 0 ? n.offset : collapse(slots[i]);  // (may grow wide_: index it afresh)
+  }
+  WideBVHNode& w = wide_[me];
+  for (int i = 0; i < 4; ++i) {
+    const bool filled = i < used;
+    for (int k = 0; k < 3; ++k) {
+      w.lower[k][i] = filled ? nodes_[slots[i]].bounds[0][k] : std::numeric_limits<float>::infinity();
+      w.upper[k][i] = filled ? nodes_[slots[i]].bounds[1][k] : -std::numeric_limits<float>::infinity();
+    }
+    w.child[i] = filled ? child[i] : 0;
+    w.triangle_count[i] = filled ? static_cast<std::uint8_t>(nodes_[slots[i]].triangle_count) : 0;
+  }
+  return me;
+}
+
+// Traversal of the wide tree with an explicit stack. Each node's four boxes are tested at once; hit
+// leaves are tested at once, hit inner nodes are pushed with their entry distance, and an entry that
+// lies beyond the shrunken t_max when it is popped is skipped. With kNearestFirst (nearest-hit
+// queries) the inner nodes are pushed farthest first, so the nearest is visited next and the far
+// ones are often culled; shadow rays skip the sort, since any hit ends them.
+// `leaf(i, t_max)` tests triangle i and may shrink t_max; it returns true to end the traversal.
+template <bool kNearestFirst, class Leaf>
+void Bvh::traverse(const Ray& ray, float& t_max, Leaf&& leaf) const {
+  if (wide_.empty()) return;
+  const WideBoxRay box_ray{BoxRay(ray)};
+  struct Entry {
+    std::uint32_t node;
+    float t_enter;
+  };
+  Entry stack[kStackSize];
+  int top = 0;
+  stack[top++] = {0, ray.t_min};
+  while (top > 0) {
+    const Entry entry = stack[--top];
+    if (entry.t_enter > t_max) continue;
+    const WideBVHNode& node = wide_[entry.node];
+    float t_enter[4];
+    unsigned hits = intersect_boxes(box_ray, node, ray.t_min, t_max, t_enter);
+    Entry inner[4];
+    int inner_count = 0;
+    while (hits != 0) {
+      const int i = __builtin_ctz(hits);
+      hits &= hits - 1;
+      if (node.triangle_count[i] > 0) {
+        for (std::uint32_t t = node.child[i]; t < node.child[i] + node.triangle_count[i]; ++t)
+          if (leaf(t, t_max)) return;
+      } else {
+        inner[inner_count++] = {node.child[i], t_enter[i]};
+      }
+    }
+    if constexpr (kNearestFirst) {  // farthest first onto the stack: insertion sort by decreasing entry
+      for (int a = 1; a < inner_count; ++a)
+        for (int b = a; b > 0 && inner[b].t_enter > inner[b - 1].t_enter; --b) std::swap(inner[b], inner[b - 1]);
+    }
+    for (int i = 0; i < inner_count; ++i) stack[top++] = inner[i];
   }
 }
 
@@ -263,7 +381,7 @@ TriangleHit Bvh::intersect(const Ray& ray, TraceOptions options) const {
   TriangleHit hit;
   const WatertightRay tri_ray(ray);
   float t_max = ray.t_max;
-  traverse(ray, t_max, [&](std::uint32_t i, float& t) {
+  traverse<true>(ray, t_max, [&](std::uint32_t i, float& t) {
     const WorldTriangle& tri = triangles_[i];
     TriangleIntersection x;
     if (!intersect_triangle(tri_ray, tri.p0, tri.p1, tri.p2, ray.t_min, t, x)) return false;
@@ -281,7 +399,7 @@ bool Bvh::occluded(const Ray& ray) const {
   const WatertightRay tri_ray(ray);
   float t_max = ray.t_max;
   bool blocked = false;
-  traverse(ray, t_max, [&](std::uint32_t i, float& t) {
+  traverse<false>(ray, t_max, [&](std::uint32_t i, float& t) {
     const WorldTriangle& tri = triangles_[i];
     TriangleIntersection x;
     blocked = intersect_triangle(tri_ray, tri.p0, tri.p1, tri.p2, ray.t_min, t, x);

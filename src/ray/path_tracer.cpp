@@ -93,7 +93,7 @@ struct PathTracer {
   std::vector<float> emitter_area_pdf;  // per triangle: P(choose it)/area, 0 if it does not emit
 
   PathTracer(const Scene& s, const RenderSettings& rs)
-      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(lights_for_global_illumination(s.lights))),
+      : scene(s), settings(rs), world(build_world_geometry(s, rs.threads, rs.accelerator)), lights(prepare_lights(lights_for_global_illumination(s.lights))),
         textures(load_textures(s)), differentials(camera_differentials(s.camera, rs.width, rs.height)) {
     for (const Object& o : scene.objects)
       textured_object.push_back(o.mesh < scene.meshes.size() && needs_texturing(textures.of(o.material), scene.meshes[o.mesh]));
@@ -155,7 +155,7 @@ struct PathTracer {
     const float distance = glm::length(d);
     if (!(distance > 0.0f)) return true;
     ++rays;
-    return !world.bvh.occluded(Ray{o, d / distance, 0.0f, distance});
+    return !world.accelerator.occluded(Ray{o, d / distance, 0.0f, distance});
   }
 
   // L(ray) by one path: β the throughput, emission added with MIS weights against emitter NEE.
@@ -164,7 +164,7 @@ struct PathTracer {
     float previous_pdf = 0.0f;  // the BRDF pdf of the direction that brought us here
     for (int depth = 0;; ++depth) {
       ++rays;
-      const TriangleHit hit = world.bvh.intersect(ray);
+      const TriangleHit hit = world.accelerator.intersect(ray);
       if (!hit.found()) {
         if (depth == 0) radiance += settings.background;
         break;
@@ -317,7 +317,7 @@ PathResult render_path(const Scene& scene, const RenderSettings& settings, const
             Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
             const float jx = rng.next_float(), jy = rng.next_float();
             const Ray ray = camera_ray(scene.camera, width, height, static_cast<float>(x) + jx, static_cast<float>(y) + jy);
-            const bool covered = !settings.transparent || tracer.world.bvh.occluded(ray);
+            const bool covered = !settings.transparent || tracer.world.accelerator.occluded(ray);
             if (settings.transparent && covered) ++hits[pixel];
             const Vec3 l = tracer.radiance(ray, rng, rays);
             if (is_finite(l) && covered) sum[pixel] += DVec3(l);  // a NaN or infinity would spoil the pixel for good

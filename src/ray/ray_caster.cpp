@@ -43,7 +43,7 @@ bool light_visible(const WorldGeometry& world, Vec3 p, Vec3 ng, float magnitude,
     shadow.direction = d / distance;
     shadow.t_max = distance;
   }
-  return !world.bvh.occluded(shadow);
+  return !world.accelerator.occluded(shadow);
 }
 
 void mask_lights(std::span<const ShadingLight> lights, std::span<const std::uint8_t> visible,
@@ -124,7 +124,7 @@ struct RayCaster {
   CameraDifferentials differentials;
 
   RayCaster(const Scene& s, const RenderSettings& rs, const TextureSet& ts)
-      : scene(s), settings(rs), textures(ts), world(build_world_geometry(s, rs.threads)), lights(prepare_lights(s.lights)) {
+      : scene(s), settings(rs), textures(ts), world(build_world_geometry(s, rs.threads, rs.accelerator)), lights(prepare_lights(s.lights)) {
     context = make_shading_context(scene, settings, lights);
     const Vec3 f = scene.camera.target - scene.camera.eye;
     if (glm::length(f) > 0.0f) forward = glm::normalize(f);
@@ -241,7 +241,7 @@ struct RayCaster {
     Ray ray = primary;
     ray.t_min = scene.camera.near / along;
     ray.t_max = scene.camera.far / along;
-    const TriangleHit hit = world.bvh.intersect(ray, {settings.cull == CullMode::back});
+    const TriangleHit hit = world.accelerator.intersect(ray, {settings.cull == CullMode::back});
     if (!hit.found()) return settings.background;
     scratch.hit = true;
 

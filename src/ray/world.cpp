@@ -19,7 +19,7 @@ float WorldGeometry::area(std::size_t t) const {
   return 0.5f * glm::length(glm::cross(p1 - p0, p2 - p0));
 }
 
-WorldGeometry build_world_geometry(const Scene& scene, int threads) {
+WorldGeometry build_world_geometry(const Scene& scene, int threads, Accelerator accelerator) {
   WorldGeometry w;
   std::size_t vertex_total = 0, triangle_total = 0;
   for (const Object& o : scene.objects) {
@@ -33,7 +33,7 @@ WorldGeometry build_world_geometry(const Scene& scene, int threads) {
   w.triangle_object.reserve(triangle_total);
   w.geometric_normals.reserve(triangle_total);
   w.flat_normals.reserve(triangle_total);
-  std::vector<WorldTriangle> triangles;  // for the BVH's build, which keeps its own reordered copy
+  std::vector<WorldTriangle> triangles;  // for the accelerator's build, which keeps its own copy
   triangles.reserve(triangle_total);
 
   // Texturing attributes only where some object has them: an untextured scene carries none.
@@ -111,7 +111,7 @@ WorldGeometry build_world_geometry(const Scene& scene, int threads) {
     }
   }
   w.scale = scale;
-  w.bvh = Bvh(triangles, threads);
+  w.accelerator = SceneAccelerator(triangles, accelerator, threads);
   return w;
 }
 

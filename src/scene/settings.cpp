@@ -17,6 +17,8 @@ constexpr Names<ShadingModel, 3> kShading{
     {{ShadingModel::flat, "flat"}, {ShadingModel::gouraud, "gouraud"}, {ShadingModel::phong, "phong"}}};
 constexpr Names<Backend, 3> kBackend{{{Backend::raster, "raster"}, {Backend::ray, "ray"}, {Backend::path, "path"}}};
 constexpr Names<CullMode, 2> kCull{{{CullMode::none, "none"}, {CullMode::back, "back"}}};
+constexpr Names<Accelerator, 3> kAccelerator{
+    {{Accelerator::automatic, "auto"}, {Accelerator::embree, "embree"}, {Accelerator::bvh, "bvh"}}};
 constexpr Names<OutputEncoding, 2> kOutput{{{OutputEncoding::srgb, "srgb"}, {OutputEncoding::linear, "linear"}}};
 
 template <class Enum, std::size_t N>
@@ -40,10 +42,12 @@ std::string_view to_string(ShadingModel m) { return name_of(kShading, m); }
 std::string_view to_string(Backend b) { return name_of(kBackend, b); }
 std::string_view to_string(CullMode c) { return name_of(kCull, c); }
 std::string_view to_string(OutputEncoding e) { return name_of(kOutput, e); }
+std::string_view to_string(Accelerator a) { return name_of(kAccelerator, a); }
 std::optional<LightingModel> parse_lighting_model(std::string_view s) { return value_of(kLighting, s); }
 std::optional<ShadingModel> parse_shading_model(std::string_view s) { return value_of(kShading, s); }
 std::optional<Backend> parse_backend(std::string_view s) { return value_of(kBackend, s); }
 std::optional<CullMode> parse_cull_mode(std::string_view s) { return value_of(kCull, s); }
 std::optional<OutputEncoding> parse_output_encoding(std::string_view s) { return value_of(kOutput, s); }
+std::optional<Accelerator> parse_accelerator(std::string_view s) { return value_of(kAccelerator, s); }
 
 }  // namespace shadelab

@@ -6,7 +6,9 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "shadelab/image/encode.hpp"
 #include "shadelab/image/io.hpp"
+#include "shadelab/ray/embree_accel.hpp"
 #include "support/support.hpp"
 
 namespace {
@@ -105,6 +107,36 @@ TEST(Cli, BadFlagsAndValues) {
   expect_clean_failure(run_shadelab("frobnicate"), "frobnicate");
   expect_clean_failure(run_shadelab(""), "subcommand");
   EXPECT_FALSE(fs::exists(shadelab::test::output_dir() / "x.png"));
+}
+
+// --accel picks the ray back ends' accelerator: Embree and the BVH draw the same picture (8-bit PNGs
+// within one step on 99.9% of the pixels); an unknown name, or embree in a build without it, is one
+// line and exit 2, with no file written.
+TEST(Cli, AccelChoosesTheRayAccelerator) {
+  const fs::path dir = shadelab::test::output_dir();
+  const std::string common = "render showcase -q --backend ray --shadows --width 96 --height 72 ";
+  const fs::path bvh = dir / "bvh.png", embree = dir / "embree.png";
+  ASSERT_EQ(run_shadelab(common + "--accel bvh -o " + quote(bvh.string())).exit_code, 0);
+  if (shadelab::embree_available()) {
+    const auto r = run_shadelab(common + "--accel embree -o " + quote(embree.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const shadelab::Image a = shadelab::read_image(bvh.string()), b = shadelab::read_image(embree.string());
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    long over = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(shadelab::quantize_8bit(shadelab::linear_to_srgb(a.pixels[i][c])) -
+                     shadelab::quantize_8bit(shadelab::linear_to_srgb(b.pixels[i][c]))) > 1) {
+          ++over;
+          break;
+        }
+    EXPECT_LE(static_cast<double>(over), 0.001 * static_cast<double>(a.pixels.size()));
+  } else {
+    expect_clean_failure(run_shadelab(common + "--accel embree -o " + quote(embree.string())), "--accel");
+    EXPECT_FALSE(fs::exists(embree));
+  }
+  expect_clean_failure(run_shadelab(common + "--accel optix -o " + quote((dir / "x.png").string())), "optix");
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
 TEST(Cli, BadInputFilesNameTheFileAndThePlace) {

@@ -47,12 +47,12 @@ struct IdBuffer {
   std::vector<float> depth;
 };
 IdBuffer trace_ids(const Scene& scene, const RenderSettings& settings) {
-  const WorldGeometry world = build_world_geometry(scene, settings.threads);
+  const WorldGeometry world = build_world_geometry(scene, settings.threads, settings.accelerator);
   IdBuffer ids;
   for (int y = 0; y < settings.height; ++y)
     for (int x = 0; x < settings.width; ++x) {
       const Ray r = camera_ray(scene.camera, settings.width, settings.height, x + 0.5f, y + 0.5f);
-      const TriangleHit hit = world.bvh.intersect(r, {settings.cull == CullMode::back});
+      const TriangleHit hit = world.accelerator.intersect(r, {settings.cull == CullMode::back});
       ids.object.push_back(hit.found() ? static_cast<int>(world.triangle_object[hit.triangle]) : -1);
       ids.triangle.push_back(hit.found() ? static_cast<int>(hit.triangle) : -1);
       ids.depth.push_back(hit.found() ? hit.t : 0.0f);
@@ -108,8 +108,14 @@ Agreement compare(const Scene& scene, const RenderSettings& settings, const Imag
 // Renders `settings` through both back ends and holds them to each other: at least 99.5% of pixels
 // within 1/255 in every channel, and every other pixel on a silhouette. The images are saved when they
 // disagree (or always, with SHADELAB_SAVE_IMAGES set). Returns the agreement for the caller to report.
-Agreement expect_back_ends_agree(const Scene& scene, const RenderSettings& settings, const std::string& name,
+// The ray side runs on the project's BVH, the reference: where an edge runs exactly through a row of
+// pixel centres (cornell's back wall at 96 × 73), either triangle is a right answer, and with flat
+// shading the two differ in colour; the BVH's order happens to match the raster fill rule there,
+// Embree's need not (accelerator_image_test.cpp holds Embree to the BVH).
+Agreement expect_back_ends_agree(const Scene& scene, const RenderSettings& requested, const std::string& name,
                                  const std::filesystem::path& dir) {
+  RenderSettings settings = requested;
+  settings.accelerator = Accelerator::bvh;
   const Image ray = render_ray(scene, settings);
   const Image raster = render_raster(scene, settings);
   const Agreement agreement = compare(scene, settings, ray, raster);

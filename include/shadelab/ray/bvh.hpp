@@ -1,7 +1,8 @@
 // shadelab/ray/bvh.hpp — nearest-hit and any-hit queries over world-space triangles.
 //
-// Owns: the bounding volume hierarchy (binned SAH build, flat 32-byte nodes) and the brute-force
-// oracle behind the same interface (Nori's accel.cpp idea: the simple version stays as the test's
+// Owns: the bounding volume hierarchy (binned SAH build into flat 32-byte binary nodes, collapsed into
+// 4-wide nodes that the traversal tests with one SIMD slab test) and the brute-force oracle behind
+// the same interface (Nori's accel.cpp idea: the simple version stays as the test's
 // reference). Must not touch: shading or scenes — it sees only triangles, numbered by their index in
 // the span it was built from.
 #pragma once
@@ -51,6 +52,19 @@ struct LinearBVHNode {
 };
 static_assert(sizeof(LinearBVHNode) == 32, "BVH nodes must stay 32 bytes: two per cache line");
 
+// Four children side by side (struct of arrays), so that one 4-wide slab test checks all their boxes
+// (Wald, Benthin, Boulos 2008, "Getting rid of packets"; Embree's BVH4). A slot is a leaf when its
+// triangle_count > 0 (child = its first triangle in leaf order), an inner node when it is 0 (child =
+// that node's index); unused slots hold an empty box (lower +∞, upper −∞), which no ray hits.
+struct alignas(64) WideBVHNode {
+  float lower[3][4];  // [axis][slot]
+  float upper[3][4];
+  std::uint32_t child[4];
+  std::uint8_t triangle_count[4];
+  std::uint8_t padding[12];
+};
+static_assert(sizeof(WideBVHNode) == 128, "wide nodes must stay two cache lines");
+
 struct BvhStats {
   std::size_t nodes = 0;
   std::size_t leaves = 0;
@@ -70,15 +84,19 @@ class Bvh {
   // Whether anything at all lies on the ray within (t_min, t_max), either facing: a shadow ray.
   bool occluded(const Ray& ray) const;
 
+  // The binary tree as built (depth first), and the 4-wide tree the queries traverse.
   std::span<const LinearBVHNode> nodes() const { return nodes_; }
+  std::span<const WideBVHNode> wide_nodes() const { return wide_; }
   BvhStats stats() const;
   std::size_t triangle_count() const { return triangles_.size(); }
 
  private:
-  template <class Leaf>
+  template <bool kNearestFirst, class Leaf>
   void traverse(const Ray& ray, float& t_max, Leaf&& leaf) const;
+  std::uint32_t collapse(std::uint32_t binary_node);
 
   std::vector<LinearBVHNode> nodes_;
+  std::vector<WideBVHNode> wide_;
   std::vector<WorldTriangle> triangles_;  // in leaf order
   std::vector<std::uint32_t> ids_;        // leaf order -> index in the original span
 };

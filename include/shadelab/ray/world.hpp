@@ -1,14 +1,14 @@
 // shadelab/ray/world.hpp — every triangle of every object, in world space, ready to trace.
 //
 // Owns: flattening a Scene's objects (mesh × model matrix) into one world-space triangle list with
-// per-vertex world normals and per-triangle material and normals, plus the BVH over it. Must not
+// per-vertex world normals and per-triangle material and normals, plus the accelerator over it. Must not
 // touch: the Scene itself (read only) or shading.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
-#include "shadelab/ray/bvh.hpp"
+#include "shadelab/ray/accelerator.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "shadelab/shading/surface.hpp"
 
@@ -35,7 +35,7 @@ struct WorldGeometry {
   std::vector<Vec2> uvs;
   std::vector<Vec3> colors;
   std::vector<Vec4> tangents;
-  Bvh bvh;  // over the triangles in this order (its ids index the arrays above)
+  SceneAccelerator accelerator;  // Embree or the BVH, over the triangles in this order (its ids index the arrays above)
   float scale = 1.0f;  // the largest absolute world coordinate (at least 1e-3): for ray offsets
 
   std::size_t triangle_count() const { return triangle_material.size(); }
@@ -62,8 +62,8 @@ struct WorldGeometry {
 // tangent and the vertex colour (the footprint is the caller's: it depends on the ray).
 SurfaceAttributes surface_attributes(const WorldGeometry& world, std::size_t t, Vec3 b);
 
-// Transforms every object to world space and builds the BVH (on `threads` threads, 0 = all).
-WorldGeometry build_world_geometry(const Scene& scene, int threads = 0);
+// Transforms every object to world space and builds the accelerator (on `threads` threads, 0 = all).
+WorldGeometry build_world_geometry(const Scene& scene, int threads = 0, Accelerator accelerator = Accelerator::automatic);
 
 // A point just off a surface, for a ray leaving it toward `direction`: offset along the geometric
 // normal ng to the side the ray leaves on, by a distance proportional to the magnitude of the

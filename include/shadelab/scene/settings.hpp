@@ -15,6 +15,9 @@ enum class LightingModel { lambert, phong, blinn_phong, gl };
 enum class ShadingModel { flat, gouraud, phong };
 enum class Backend { raster, ray, path };
 enum class CullMode { none, back };
+// What the ray back ends find triangles with: Embree where this build has it (automatic), else the
+// project's own BVH; `bvh` is always there.
+enum class Accelerator { automatic, embree, bvh };
 
 struct RenderSettings {
   int width = 800;
@@ -30,6 +33,7 @@ struct RenderSettings {
   float exposure = 0.0f;
   OutputEncoding output = OutputEncoding::srgb;
   int threads = 0;           // 0 = all cores
+  Accelerator accelerator = Accelerator::automatic;  // ray and path back ends
   // Shadows (off by default, as in OpenGL): shadow rays in the ray back end, shadow maps in the rasterizer.
   bool shadows = false;
   // The path tracer (backend path).
@@ -67,10 +71,12 @@ std::string_view to_string(ShadingModel m);
 std::string_view to_string(Backend b);
 std::string_view to_string(CullMode c);
 std::string_view to_string(OutputEncoding e);
+std::string_view to_string(Accelerator a);
 std::optional<LightingModel> parse_lighting_model(std::string_view s);
 std::optional<ShadingModel> parse_shading_model(std::string_view s);
 std::optional<Backend> parse_backend(std::string_view s);
 std::optional<CullMode> parse_cull_mode(std::string_view s);
 std::optional<OutputEncoding> parse_output_encoding(std::string_view s);
+std::optional<Accelerator> parse_accelerator(std::string_view s);
 
 }  // namespace shadelab
