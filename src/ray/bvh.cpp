@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cmath>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -334,49 +336,50 @@ std::uint32_t Bvh::collapse(std::uint32_t binary_node) {
   return me;
 }
 
-// Traversal of the wide tree with an explicit stack. Each node's four boxes are tested at once; hit
-// leaves are tested at once, hit inner nodes are pushed with their entry distance, and an entry that
+// Traversal of the wide tree with an explicit stack. Each node's four boxes are tested at once and
+// the hit slots (inner nodes and leaves alike) are pushed with their entry distance; an entry that
 // lies beyond the shrunken t_max when it is popped is skipped. With kNearestFirst (nearest-hit
-// queries) the inner nodes are pushed farthest first, so the nearest is visited next and the far
-// ones are often culled; shadow rays skip the sort, since any hit ends them.
+// queries) the slots are pushed farthest first, so the nearest is visited next and the far ones are
+// often culled; shadow rays skip the sort, since any hit ends them.
 // `leaf(i, t_max)` tests triangle i and may shrink t_max; it returns true to end the traversal.
 template <bool kNearestFirst, class Leaf>
 void Bvh::traverse(const Ray& ray, float& t_max, Leaf&& leaf) const {
   if (wide_.empty()) return;
   const WideBoxRay box_ray{BoxRay(ray)};
   struct Entry {
-    std::uint32_t node;
+    std::uint32_t child;           // a wide node, or a leaf's first triangle
+    std::uint32_t triangle_count;  // 0 for a wide node
     float t_enter;
   };
   Entry stack[kStackSize];
   int top = 0;
-  stack[top++] = {0, ray.t_min};
+  stack[top++] = {0, 0, ray.t_min};
   while (top > 0) {
     const Entry entry = stack[--top];
     if (entry.t_enter > t_max) continue;
-    const WideBVHNode& node = wide_[entry.node];
+    if (entry.triangle_count > 0) {
+      for (std::uint32_t t = entry.child; t < entry.child + entry.triangle_count; ++t)
+        if (leaf(t, t_max)) return;
+      continue;
+    }
+    const WideBVHNode& node = wide_[entry.child];
     float t_enter[4];
     unsigned hits = intersect_boxes(box_ray, node, ray.t_min, t_max, t_enter);
-    Entry inner[4];
-    int inner_count = 0;
+    const int first = top;
     while (hits != 0) {
-      const int i = __builtin_ctz(hits);
+      const int i = std::countr_zero(hits);
       hits &= hits - 1;
-      if (node.triangle_count[i] > 0) {
-        for (std::uint32_t t = node.child[i]; t < node.child[i] + node.triangle_count[i]; ++t)
-          if (leaf(t, t_max)) return;
-      } else {
-        inner[inner_count++] = {node.child[i], t_enter[i]};
-      }
+      stack[top++] = {node.child[i], node.triangle_count[i], t_enter[i]};
     }
-    if constexpr (kNearestFirst) {  // farthest first onto the stack: insertion sort by decreasing entry
-      for (int a = 1; a < inner_count; ++a)
-        for (int b = a; b > 0 && inner[b].t_enter > inner[b - 1].t_enter; --b) std::swap(inner[b], inner[b - 1]);
+    if constexpr (kNearestFirst) {  // farthest deepest: insertion sort by decreasing entry distance
+      for (int a = first + 1; a < top; ++a)
+        for (int b = a; b > first && stack[b].t_enter > stack[b - 1].t_enter; --b) std::swap(stack[b], stack[b - 1]);
     }
-    for (int i = 0; i < inner_count; ++i) stack[top++] = inner[i];
   }
 }
 
+// A tie (two triangles at exactly the same t: a ray through their shared edge) goes to the lower
+// triangle id, as in brute force, so that the answer never depends on the order of the traversal.
 TriangleHit Bvh::intersect(const Ray& ray, TraceOptions options) const {
   TriangleHit hit;
   const WatertightRay tri_ray(ray);
@@ -384,7 +387,9 @@ TriangleHit Bvh::intersect(const Ray& ray, TraceOptions options) const {
   traverse<true>(ray, t_max, [&](std::uint32_t i, float& t) {
     const WorldTriangle& tri = triangles_[i];
     TriangleIntersection x;
-    if (!intersect_triangle(tri_ray, tri.p0, tri.p1, tri.p2, ray.t_min, t, x)) return false;
+    const float t_limit = hit.found() ? std::nextafter(t, std::numeric_limits<float>::infinity()) : t;
+    if (!intersect_triangle(tri_ray, tri.p0, tri.p1, tri.p2, ray.t_min, t_limit, x)) return false;
+    if (x.t == t && ids_[i] > hit.triangle) return false;
     if (options.cull_back_faces && is_back_facing(tri, ray.direction)) return false;
     t = x.t;
     hit.t = x.t;

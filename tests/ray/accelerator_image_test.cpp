@@ -17,13 +17,15 @@ namespace {
 using namespace shadelab;
 using namespace shadelab::ray_test;
 
-// The fraction of pixels whose 8-bit sRGB value differs by more than one step in some channel.
-double fraction_beyond_one_step(const Image& a, const Image& b) {
+// The fraction of pixels whose 8-bit sRGB value differs by more than one step in some channel, apart
+// from those marked in `excused` (if given).
+double fraction_beyond_one_step(const Image& a, const Image& b, const std::vector<char>& excused = {}) {
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
   long over = 0;
   for (std::size_t i = 0; i < a.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) {
+      if (!excused.empty() && excused[i]) break;
       const int qa = quantize_8bit(linear_to_srgb(a.pixels[i][c])), qb = quantize_8bit(linear_to_srgb(b.pixels[i][c]));
       if (std::abs(qa - qb) > 1) {
         ++over;
@@ -35,8 +37,8 @@ double fraction_beyond_one_step(const Image& a, const Image& b) {
 
 // Every built-in scene through the ray caster, flat and Phong shaded, with shadow rays, with and
 // without back-face culling:
-// within one 8-bit step on at least 99.9% of the pixels (in practice identical: both accelerators find
-// the same triangles, and their barycentrics differ in the last bits at most).
+// within one 8-bit step on at least 99.9% of the pixels (both accelerators find the same triangles, and
+// their barycentrics differ in the last bits at most), flat-shaded pixel centres on shared edges apart.
 TEST(AcceleratorImages, RayCasterDrawsTheBuiltInsAlikeOnEmbreeAndTheBvh) {
   if (!embree_available()) GTEST_SKIP() << "built without Embree";
   const auto dir = test::output_dir();
@@ -59,7 +61,12 @@ TEST(AcceleratorImages, RayCasterDrawsTheBuiltInsAlikeOnEmbreeAndTheBvh) {
       const std::string label = name + "-" + std::string(to_string(shading)) + (cull == CullMode::back ? "-cull" : "");
       save(embree, dir, label + "-embree");
       save(bvh, dir, label + "-bvh");
-      EXPECT_LE(fraction_beyond_one_step(embree, bvh), 0.001) << label;
+      // Where a pixel centre lies exactly on a shared edge the two triangles tie: the BVH gives it to
+      // the lower id (as brute force does), Embree to either, and flat shading shows which.
+      const std::vector<char> ties =
+          shading == ShadingModel::flat ? pixel_centres_on_edges(scene, settings) : std::vector<char>{};
+      EXPECT_LE(fraction_beyond_one_step(embree, bvh, ties), 0.001) << label;
+      EXPECT_LE(fraction_beyond_one_step(embree, bvh), 0.01) << label << ", edge ties included";
       float brightest = 0.0f;
       for (const Vec3& p : embree.pixels) brightest = std::max(brightest, max_component(p));
       EXPECT_GT(brightest, 0.1f) << label << " is lit (the comparison means something)";

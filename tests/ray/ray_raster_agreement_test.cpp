@@ -64,6 +64,7 @@ Agreement compare(const Scene& scene, const RenderSettings& settings, const Imag
   const EncodeSettings encoding{settings.exposure, OutputEncoding::srgb};
   const Image a = apply_encoding(ray, encoding), b = apply_encoding(raster, encoding);
   const IdBuffer ids = trace_ids(scene, settings);
+  const std::vector<char> on_edge = pixel_centres_on_edges(scene, settings);
   const int w = settings.width, h = settings.height;
   Agreement result;
   result.diff = Image(w, h);
@@ -73,7 +74,8 @@ Agreement compare(const Scene& scene, const RenderSettings& settings, const Imag
       int worst = 0;
       for (int c = 0; c < 3; ++c)
         worst = std::max(worst, std::abs(int(quantize_8bit(a.at(x, y)[c])) - int(quantize_8bit(b.at(x, y)[c]))));
-      if (worst <= 1) {
+      // A flat-shaded pixel whose centre lies exactly on an edge may take either triangle's colour.
+      if (worst <= 1 || (settings.shading == ShadingModel::flat && on_edge[static_cast<std::size_t>(y * w + x)])) {
         ++good;
         continue;
       }
@@ -108,10 +110,7 @@ Agreement compare(const Scene& scene, const RenderSettings& settings, const Imag
 // Renders `settings` through both back ends and holds them to each other: at least 99.5% of pixels
 // within 1/255 in every channel, and every other pixel on a silhouette. The images are saved when they
 // disagree (or always, with SHADELAB_SAVE_IMAGES set). Returns the agreement for the caller to report.
-// The ray side runs on the project's BVH, the reference: where an edge runs exactly through a row of
-// pixel centres (cornell's back wall at 96 × 73), either triangle is a right answer, and with flat
-// shading the two differ in colour; the BVH's order happens to match the raster fill rule there,
-// Embree's need not (accelerator_image_test.cpp holds Embree to the BVH).
+// The ray side runs on the project's BVH, the reference (accelerator_image_test.cpp holds Embree to it).
 Agreement expect_back_ends_agree(const Scene& scene, const RenderSettings& requested, const std::string& name,
                                  const std::filesystem::path& dir) {
   RenderSettings settings = requested;

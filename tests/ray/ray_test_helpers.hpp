@@ -11,6 +11,8 @@
 #include "shadelab/core/transform.hpp"
 #include "shadelab/image/image.hpp"
 #include "shadelab/image/io.hpp"
+#include "shadelab/ray/world.hpp"
+#include "shadelab/scene/camera.hpp"
 #include "shadelab/scene/primitives.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "support/support.hpp"
@@ -58,6 +60,20 @@ inline std::string save(const Image& image, const std::filesystem::path& dir, co
   const std::string path = (dir / (name + ".png")).string();
   write_image(path, image);
   return path;
+}
+
+// Per pixel, whether its centre ray meets its triangle on an edge (a barycentric within 1e-6 of 0):
+// there two triangles tie, either is a right answer, and with flat shading their colours differ.
+inline std::vector<char> pixel_centres_on_edges(const Scene& scene, const RenderSettings& settings) {
+  const WorldGeometry world = build_world_geometry(scene, settings.threads, Accelerator::bvh);
+  std::vector<char> on_edge;
+  for (int y = 0; y < settings.height; ++y)
+    for (int x = 0; x < settings.width; ++x) {
+      const Ray r = camera_ray(scene.camera, settings.width, settings.height, x + 0.5f, y + 0.5f);
+      const TriangleHit hit = world.accelerator.intersect(r, {settings.cull == CullMode::back});
+      on_edge.push_back(hit.found() && glm::min(hit.barycentric.x, glm::min(hit.barycentric.y, hit.barycentric.z)) <= 1e-6f);
+    }
+  return on_edge;
 }
 
 inline bool identical(const Image& a, const Image& b) {
