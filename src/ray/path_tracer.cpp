@@ -172,7 +172,7 @@ struct PathTracer {
     const float distance = glm::length(d);
     if (!(distance > 0.0f)) return true;
     ++rays;
-    return !world.bvh.occluded(Ray{o, d / distance, 0.0f, distance});
+    return !world.accelerator.occluded(Ray{o, d / distance, 0.0f, distance});
   }
 
   // L(ray) by one path: β the throughput, emission added with MIS weights against emitter NEE.
@@ -181,7 +181,7 @@ struct PathTracer {
     float previous_pdf = 0.0f;  // the BRDF pdf of the direction that brought us here
     for (int depth = 0;; ++depth) {
       ++rays;
-      const TriangleHit hit = world.bvh.intersect(ray);
+      const TriangleHit hit = world.accelerator.intersect(ray);
       if (!hit.found()) {
         if (depth == 0) radiance += settings.background;
         break;
@@ -314,7 +314,7 @@ struct PathTracer {
 PathResult render_path(const Scene& scene, const RenderSettings& settings, const PathProgress& progress,
                        PathProgressOptions options) {
   const auto build_start = std::chrono::steady_clock::now();
-  const WorldGeometry world = build_world_geometry(scene, settings.threads);
+  const WorldGeometry world = build_world_geometry(scene, settings.threads, settings.accelerator);
   const double world_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
   PathResult result = render_path(scene, settings, world, progress, options);
   result.stats.build_seconds += world_seconds;
@@ -371,7 +371,7 @@ PathResult render_path(const Scene& scene, const RenderSettings& settings, const
             Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));
             const float jx = rng.next_float(), jy = rng.next_float();
             const Ray ray = camera_ray(scene.camera, width, height, static_cast<float>(x) + jx, static_cast<float>(y) + jy);
-            const bool covered = !settings.transparent || tracer.world.bvh.occluded(ray);
+            const bool covered = !settings.transparent || tracer.world.accelerator.occluded(ray);
             if (settings.transparent && covered) ++hits[pixel];
             const Vec3 l = tracer.radiance(ray, rng, rays);
             if (is_finite(l) && covered) sum[pixel] += DVec3(l);  // a NaN or infinity would spoil the pixel for good

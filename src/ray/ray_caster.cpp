@@ -63,12 +63,12 @@ bool light_visible(const WorldGeometry& world, const ShadowOrigin& origin, float
   }
   if (origin.triangle != kNoTriangle && glm::dot(ng, shadow.direction) < 0.0f) {
     // Into the terminator band: the ray meets the facet's own plane once; past the facet itself, go on.
-    const TriangleHit first = world.bvh.intersect(shadow);
+    const TriangleHit first = world.accelerator.intersect(shadow);
     if (!first.found()) return true;
     if (first.triangle != origin.triangle) return false;
     shadow.t_min = std::nextafter(first.t, std::numeric_limits<float>::infinity());
   }
-  return !world.bvh.occluded(shadow);
+  return !world.accelerator.occluded(shadow);
 }
 
 void mask_lights(std::span<const ShadingLight> lights, std::span<const std::uint8_t> visible,
@@ -266,7 +266,7 @@ struct RayCaster {
     Ray ray = primary;
     ray.t_min = scene.camera.near / along;
     ray.t_max = scene.camera.far / along;
-    const TriangleHit hit = world.bvh.intersect(ray, {settings.cull == CullMode::back});
+    const TriangleHit hit = world.accelerator.intersect(ray, {settings.cull == CullMode::back});
     if (!hit.found()) return settings.background;
     scratch.hit = true;
 
@@ -399,7 +399,7 @@ Image render_ray(const Scene& scene, const RenderSettings& settings) {
 }
 
 Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures) {
-  return render_ray(scene, settings, textures, build_world_geometry(scene, settings.threads));
+  return render_ray(scene, settings, textures, build_world_geometry(scene, settings.threads, settings.accelerator));
 }
 
 Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,

@@ -13,6 +13,7 @@
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/raster/raster.hpp"
+#include "shadelab/ray/accelerator.hpp"
 #include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/ray/ray_caster.hpp"
 #include "shadelab/ray/world.hpp"
@@ -99,6 +100,7 @@ struct Renderer::Prepared {
   const Scene* scene = &owned;
   TextureSet textures;
   std::optional<WorldGeometry> world;
+  Accelerator world_accelerator = Accelerator::automatic;  // the one `world` was built with (resolved)
   std::optional<ShadowMaps> shadow_maps;
   PreparationCounts counts;
 
@@ -139,9 +141,12 @@ struct Renderer::Prepared {
     ++counts.texture_loads;
   }
 
-  const WorldGeometry& world_geometry(int threads) {
-    if (!world) {
-      world = build_world_geometry(*scene, threads);
+  // Built on first use, and again only when a frame asks for another accelerator.
+  const WorldGeometry& world_geometry(const RenderSettings& settings) {
+    const Accelerator wanted = resolve_accelerator(settings.accelerator);
+    if (!world || world_accelerator != wanted) {
+      world = build_world_geometry(*scene, settings.threads, wanted);
+      world_accelerator = wanted;
       ++counts.world_builds;
     }
     return *world;
@@ -159,8 +164,8 @@ struct Renderer::Prepared {
     switch (settings.backend) {
       case Backend::raster:
         return render_raster(*scene, settings, textures, settings.shadows ? &maps(settings.threads) : nullptr);
-      case Backend::ray: return render_ray(*scene, settings, textures, world_geometry(settings.threads));
-      case Backend::path: return render_path(*scene, settings, world_geometry(settings.threads)).image;
+      case Backend::ray: return render_ray(*scene, settings, textures, world_geometry(settings));
+      case Backend::path: return render_path(*scene, settings, world_geometry(settings)).image;
     }
     return {};
   }
@@ -220,7 +225,7 @@ void Renderer::set_materials(std::vector<Material> materials) {
 
 void Renderer::prepare(const RenderSettings& settings) {
   validate_settings(settings);
-  if (settings.backend != Backend::raster) p_->world_geometry(settings.threads);
+  if (settings.backend != Backend::raster) p_->world_geometry(settings);
   else if (settings.shadows) p_->maps(settings.threads);
 }
 

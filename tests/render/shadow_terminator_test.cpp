@@ -83,7 +83,7 @@ Darkening compare(const Scene& scene, Backend backend, ShadingModel shading) {
   const WorldGeometry world = build_world_geometry(scene, 2);
   const ShadingLight light = to_shading_light(scene.lights[0]);
   auto hit_at = [&](int x, int y) {
-    return world.bvh.intersect(camera_ray(scene.camera, kWidth, kHeight, static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f));
+    return world.accelerator.intersect(camera_ray(scene.camera, kWidth, kHeight, static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f));
   };
   Darkening d;
   for (int y = 1; y + 1 < kHeight; ++y)

@@ -25,6 +25,9 @@ enum class CullMode { none, back };
 // The path tracer's BRDF: `physical` (Lambert + normalised Phong lobe, energy-conserving) or `lecture`
 // (the local lighting model's own terms for the light sources, so that depth 1 is the ray caster's picture).
 enum class PathBrdf { physical, lecture };
+// What the ray back ends find triangles with: Embree where this build has it (automatic), else the
+// project's own BVH; `bvh` is always there.
+enum class Accelerator { automatic, embree, bvh };
 
 struct RenderSettings {
   int width = 800;
@@ -42,6 +45,7 @@ struct RenderSettings {
   // applies to every format.
   std::optional<OutputEncoding> output;
   int threads = 0;           // 0 = all cores
+  Accelerator accelerator = Accelerator::automatic;  // ray and path back ends
   // Shadows (off by default, as in OpenGL): shadow rays in the ray back end, shadow maps in the rasterizer.
   bool shadows = false;
   // The path tracer (backend path).
@@ -86,11 +90,13 @@ std::string_view to_string(Backend b);
 std::string_view to_string(CullMode c);
 std::string_view to_string(OutputEncoding e);
 std::string_view to_string(PathBrdf b);
+std::string_view to_string(Accelerator a);
 std::optional<LightingModel> parse_lighting_model(std::string_view s);
 std::optional<ShadingModel> parse_shading_model(std::string_view s);
 std::optional<Backend> parse_backend(std::string_view s);
 std::optional<CullMode> parse_cull_mode(std::string_view s);
 std::optional<OutputEncoding> parse_output_encoding(std::string_view s);
 std::optional<PathBrdf> parse_path_brdf(std::string_view s);
+std::optional<Accelerator> parse_accelerator(std::string_view s);
 
 }  // namespace shadelab
