@@ -30,12 +30,13 @@ find_package(assimp CONFIG REQUIRED)
 find_package(tinyexr CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # the PNG encoder's compressor
 
 include(cmake/ShadelabModule.cmake)
 
 # The layers stack core <- image <- scene <- shading <- raster <- render <- cli (see DESIGN.md).
 shadelab_module(core    PUBLIC_DEPS glm::glm Threads::Threads)
-shadelab_module(image   PUBLIC_DEPS shadelab_core PRIVATE_DEPS PkgConfig::STB tinyexr::tinyexr)
+shadelab_module(image   PUBLIC_DEPS shadelab_core PRIVATE_DEPS PkgConfig::STB PkgConfig::DEFLATE tinyexr::tinyexr)
 shadelab_module(scene   PUBLIC_DEPS shadelab_core shadelab_image
                         PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt
                                      TinyGLTF::TinyGLTF assimp::assimp)

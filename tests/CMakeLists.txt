@@ -22,6 +22,12 @@ foreach(module core image scene shading raster ray render cli tools)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${module}." PROPERTIES TIMEOUT 300)
   endif()
 endforeach()
+if(TARGET shadelab_tests_image)
+  # A second, independent PNG decoder checks the encoder's files (stb_image is the first).
+  pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+  find_package(ZLIB REQUIRED)  # to read the encoder's IDAT stream back
+  target_link_libraries(shadelab_tests_image PRIVATE PkgConfig::SPNG ZLIB::ZLIB)
+endif()
 if(TARGET shadelab_tests_cli)
   # The CLI tests run the real binaries: the shadelab command and the example programs.
   add_dependencies(shadelab_tests_cli shadelab_cli lecture_shader)

@@ -27,11 +27,12 @@
 
 #include <unistd.h>
 
+#include <libdeflate.h>
 #include <stb_image.h>
-#include <stb_image_write.h>
 #include <tinyexr.h>
 
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/parallel.hpp"
 
 namespace shadelab {
 namespace {
@@ -77,22 +78,70 @@ float read_float(const unsigned char* p, bool little_endian) {
 
 // ---- encoders: an encoded float image → the bytes of a file -------------------------------------
 
-void append_bytes(void* context, void* data, int size) {
-  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+// PNG: 8-bit RGB or RGBA, every row with the Sub filter, one zlib stream from libdeflate at level
+// kPngLevel. Sub (each byte minus the same channel of the pixel to its left) is the cheapest filter
+// and, on rendered pictures, as small as libpng's per-row choice among all five (docs/performance.md,
+// "The whole command"); level 4 is where libdeflate stops buying much size for its time.
+// Rows are quantised and filtered in parallel: each row depends only on itself.
+constexpr int kPngLevel = 4;
+
+void append_be32(std::string& out, std::uint32_t value) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((value >> shift) & 0xFFu));
+}
+
+// A chunk: length, type, data, then the CRC-32 of type and data.
+void append_png_chunk(std::string& out, const char type[4], const std::uint8_t* data, std::size_t size) {
+  append_be32(out, static_cast<std::uint32_t>(size));
+  const std::size_t type_at = out.size();
+  out.append(type, 4);
+  if (size > 0) out.append(reinterpret_cast<const char*>(data), size);
+  const auto* crc_from = reinterpret_cast<const std::uint8_t*>(out.data() + type_at);
+  append_be32(out, libdeflate_crc32(0, crc_from, 4 + size));
 }
 
 std::string encode_png(const std::string& path, const Image& encoded) {
-  const int channels = alpha_usable(encoded) ? 4 : 3;
-  std::vector<std::uint8_t> bytes(encoded.pixels.size() * static_cast<std::size_t>(channels));
-  for (std::size_t i = 0; i < encoded.pixels.size(); ++i) {
-    std::uint8_t* px = &bytes[i * static_cast<std::size_t>(channels)];
-    for (int c = 0; c < 3; ++c) px[c] = quantize_8bit(encoded.pixels[i][c]);
-    if (channels == 4) px[3] = quantize_8bit(encoded.alpha[i]);
+  const std::size_t channels = alpha_usable(encoded) ? 4 : 3;
+  const auto width = static_cast<std::size_t>(encoded.width), height = static_cast<std::size_t>(encoded.height);
+  const std::size_t stride = 1 + width * channels;  // the filter-type byte, then the row
+  std::vector<std::uint8_t> rows(stride * height);
+  constexpr std::size_t kRowsPerItem = 16;
+  parallel_for((height + kRowsPerItem - 1) / kRowsPerItem, 0, [&](std::size_t item) {
+    for (std::size_t y = item * kRowsPerItem; y < std::min(height, (item + 1) * kRowsPerItem); ++y) {
+      std::uint8_t* row = &rows[y * stride];
+      std::uint8_t* bytes = row + 1;
+      for (std::size_t x = 0; x < width; ++x) {
+        const std::size_t i = y * width + x;
+        std::uint8_t* px = bytes + x * channels;
+        for (int c = 0; c < 3; ++c) px[c] = quantize_8bit(encoded.pixels[i][c]);
+        if (channels == 4) px[3] = quantize_8bit(encoded.alpha[i]);
+      }
+      // Sub: Filt(x) = Orig(x) − Orig(x − bpp) mod 256, right to left so Orig(x − bpp) is still there.
+      for (std::size_t k = width * channels; k-- > channels;) bytes[k] = static_cast<std::uint8_t>(bytes[k] - bytes[k - channels]);
+      row[0] = 1;
+    }
+  });
+
+  const std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor(
+      libdeflate_alloc_compressor(kPngLevel), libdeflate_free_compressor);
+  if (!compressor) fail(path, "PNG encoding failed: out of memory");
+  std::vector<std::uint8_t> idat(libdeflate_zlib_compress_bound(compressor.get(), rows.size()));
+  const std::size_t idat_size = libdeflate_zlib_compress(compressor.get(), rows.data(), rows.size(), idat.data(), idat.size());
+  if (idat_size == 0) fail(path, "PNG encoding failed");
+
+  std::string out("\x89PNG\r\n\x1a\n", 8);
+  out.reserve(8 + 25 + idat_size + 12 * (idat_size / (1 << 20) + 1) + 12);
+  std::uint8_t header[13] = {};
+  for (int i = 0; i < 4; ++i) {
+    header[i] = static_cast<std::uint8_t>(width >> (24 - 8 * i));
+    header[4 + i] = static_cast<std::uint8_t>(height >> (24 - 8 * i));
   }
-  std::string out;
-  if (!stbi_write_png_to_func(append_bytes, &out, encoded.width, encoded.height, channels, bytes.data(),
-                              encoded.width * channels))
-    fail(path, "PNG encoding failed");
+  header[8] = 8;                       // bits per sample
+  header[9] = channels == 4 ? 6 : 2;   // colour type: RGBA or RGB; compression, filter, interlace 0
+  append_png_chunk(out, "IHDR", header, sizeof header);
+  constexpr std::size_t kIdatChunk = 1 << 20;  // any split is valid; 1 MiB keeps each length small
+  for (std::size_t at = 0; at < idat_size; at += kIdatChunk)
+    append_png_chunk(out, "IDAT", idat.data() + at, std::min(kIdatChunk, idat_size - at));
+  append_png_chunk(out, "IEND", nullptr, 0);
   return out;
 }
 

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <spng.h>
+#include <zlib.h>
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/image/encode.hpp"
@@ -228,6 +230,106 @@ TEST(Png, KeepsAlpha) {
   expect_same_pixels(image, back);
   ASSERT_TRUE(back.has_alpha());
   EXPECT_EQ(back.alpha, image.alpha);
+}
+
+// Noise in every channel: each byte value appears and no filter can predict it, so the compressed
+// stream is larger than one IDAT chunk (1 MiB) and the rows span several parallel work items.
+std::vector<std::uint8_t> noise_bytes(std::size_t count) {
+  std::vector<std::uint8_t> bytes(count);
+  std::uint32_t state = 12345u;
+  for (std::uint8_t& b : bytes) {
+    state = state * 1664525u + 1013904223u;  // Numerical Recipes' LCG
+    b = static_cast<std::uint8_t>(state >> 24);
+  }
+  return bytes;
+}
+
+Image image_of_bytes(int width, int height, int channels, const std::vector<std::uint8_t>& bytes) {
+  Image image(width, height);
+  if (channels == 4) image.alpha.resize(image.pixels.size());
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const std::uint8_t* px = &bytes[i * static_cast<std::size_t>(channels)];
+    image.pixels[i] = Vec3(px[0], px[1], px[2]) / 255.0f;
+    if (channels == 4) image.alpha[i] = static_cast<float>(px[3]) / 255.0f;
+  }
+  return image;
+}
+
+// libspng's decode of a PNG file to 8-bit samples (RGB8 or RGBA8), checking every CRC on the way.
+std::vector<std::uint8_t> decode_with_spng(const std::string& bytes, int channels, int& width, int& height) {
+  spng_ctx* ctx = spng_ctx_new(0);
+  EXPECT_EQ(spng_set_png_buffer(ctx, bytes.data(), bytes.size()), 0);
+  spng_ihdr ihdr{};
+  EXPECT_EQ(spng_get_ihdr(ctx, &ihdr), 0);
+  width = static_cast<int>(ihdr.width);
+  height = static_cast<int>(ihdr.height);
+  const int format = channels == 4 ? SPNG_FMT_RGBA8 : SPNG_FMT_RGB8;
+  std::size_t size = 0;
+  EXPECT_EQ(spng_decoded_image_size(ctx, format, &size), 0);
+  std::vector<std::uint8_t> samples(size);
+  const int error = spng_decode_image(ctx, samples.data(), samples.size(), format, 0);
+  EXPECT_EQ(error, 0) << spng_strerror(error);
+  spng_ctx_free(ctx);
+  return samples;
+}
+
+TEST(Png, NoiseDecodesExactlyWithStbAndWithLibspng) {
+  for (const int channels : {3, 4}) {
+    SCOPED_TRACE(channels == 4 ? "RGBA" : "RGB");
+    const int width = 701, height = 523;  // odd sizes: rows of odd length, a last partial block of rows
+    const std::vector<std::uint8_t> bytes = noise_bytes(static_cast<std::size_t>(width * height * channels));
+    const Image image = image_of_bytes(width, height, channels, bytes);
+    const fs::path path = test::output_dir() / (channels == 4 ? "noise-rgba.png" : "noise-rgb.png");
+    write_image(path.string(), image, kLinear);
+
+    const Image by_stb = read_image(path.string());
+    expect_same_pixels(image, by_stb);
+    EXPECT_EQ(by_stb.has_alpha(), channels == 4);
+    if (channels == 4) {
+      EXPECT_EQ(by_stb.alpha, image.alpha);
+    }
+
+    int w = 0, h = 0;
+    const std::vector<std::uint8_t> by_spng = decode_with_spng(read_bytes(path), channels, w, h);
+    EXPECT_EQ(w, width);
+    EXPECT_EQ(h, height);
+    EXPECT_TRUE(by_spng == bytes) << "libspng decoded other bytes than were written";
+  }
+}
+
+// The encoder's layout: IHDR, IDAT chunks of at most 1 MiB, IEND; every row Sub-filtered (type 1).
+TEST(Png, EveryRowIsSubFilteredAndIdatComesInChunksOfAMebibyte) {
+  const int width = 640, height = 600;
+  const Image image = image_of_bytes(width, height, 3, noise_bytes(static_cast<std::size_t>(width * height * 3)));
+  const fs::path path = test::output_dir() / "layout.png";
+  write_image(path.string(), image, kLinear);
+  const std::string file = read_bytes(path);
+  ASSERT_EQ(file.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  std::vector<std::string> types;
+  std::vector<std::size_t> idat_sizes;
+  std::string stream;
+  for (std::size_t at = 8; at + 12 <= file.size();) {
+    const auto* p = reinterpret_cast<const unsigned char*>(file.data() + at);
+    const std::size_t length = (std::size_t{p[0]} << 24) | (std::size_t{p[1]} << 16) | (std::size_t{p[2]} << 8) | p[3];
+    types.push_back(file.substr(at + 4, 4));
+    if (types.back() == "IDAT") {
+      idat_sizes.push_back(length);
+      stream += file.substr(at + 8, length);
+    }
+    at += 12 + length;
+  }
+  ASSERT_GE(types.size(), 4u);
+  EXPECT_EQ(types.front(), "IHDR");
+  EXPECT_EQ(types.back(), "IEND");
+  ASSERT_GE(idat_sizes.size(), 2u);  // the noise does not compress: 1.15 MB of rows
+  for (std::size_t i = 0; i + 1 < idat_sizes.size(); ++i) EXPECT_EQ(idat_sizes[i], std::size_t{1} << 20);
+
+  const std::size_t stride = 1 + static_cast<std::size_t>(width) * 3;
+  std::vector<unsigned char> rows(stride * static_cast<std::size_t>(height));
+  uLongf rows_size = rows.size();
+  ASSERT_EQ(uncompress(rows.data(), &rows_size, reinterpret_cast<const Bytef*>(stream.data()), stream.size()), Z_OK);
+  ASSERT_EQ(rows_size, rows.size());
+  for (int y = 0; y < height; ++y) EXPECT_EQ(rows[static_cast<std::size_t>(y) * stride], 1) << "row " << y;
 }
 
 // ---- EXR -------------------------------------------------------------------------------------------
