@@ -2,7 +2,10 @@
 // transfer curve (IEC 61966-2-1) and 8-bit quantisation. Nothing here knows about file formats.
 #include "shadelab/image/encode.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "shadelab/core/parallel.hpp"
 
 namespace shadelab {
 namespace {
@@ -44,13 +47,24 @@ std::uint8_t quantize_8bit(float c) {
 }
 
 Image apply_encoding(const Image& linear, const EncodeSettings& settings) {
-  Image out = linear;
+  Image out;  // not a copy of `linear`: every pixel is written below, on every core
+  out.width = linear.width;
+  out.height = linear.height;
+  out.pixels.resize(linear.pixels.size());
+  out.alpha = linear.alpha;
   const float gain = std::exp2(settings.exposure);
-  for (Vec3& p : out.pixels) {
-    if (gain != 1.0f) p *= gain;
-    if (settings.encoding == OutputEncoding::srgb)
-      p = Vec3(linear_to_srgb(p.x), linear_to_srgb(p.y), linear_to_srgb(p.z));
-  }
+  // Pixels are independent: blocks of them on every core (the curve's pow is most of a PNG's cost).
+  constexpr std::size_t kPixelsPerItem = 1 << 14;
+  parallel_for((out.pixels.size() + kPixelsPerItem - 1) / kPixelsPerItem, 0, [&](std::size_t item) {
+    const std::size_t end = std::min(out.pixels.size(), (item + 1) * kPixelsPerItem);
+    for (std::size_t i = item * kPixelsPerItem; i < end; ++i) {
+      Vec3 p = linear.pixels[i];
+      if (gain != 1.0f) p *= gain;
+      if (settings.encoding == OutputEncoding::srgb)
+        p = Vec3(linear_to_srgb(p.x), linear_to_srgb(p.y), linear_to_srgb(p.z));
+      out.pixels[i] = p;
+    }
+  });
   // Alpha is coverage, not light: neither exposure nor the transfer curve applies to it.
   return out;
 }

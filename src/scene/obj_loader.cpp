@@ -11,7 +11,6 @@
 #include <map>
 #include <regex>
 #include <sstream>
-#include <tuple>
 
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
@@ -42,14 +41,28 @@ std::string line_of(const std::string& message) {
 }
 
 // The folder the .mtl lies in: tinyobj searches the .obj's folder for the `mtllib` name, which may
-// itself have folders in it; texture paths in the .mtl are relative to the .mtl.
+// itself have folders in it; texture paths in the .mtl are relative to the .mtl. The name is the
+// word after the first line whose first word is `mtllib` (one pass over the text, no line copies).
 fs::path mtl_folder(const std::string& obj_path) {
   const fs::path obj_dir = fs::path(obj_path).parent_path();
-  std::ifstream in(obj_path);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream words(line);
-    std::string keyword, name;
-    if (words >> keyword >> name && keyword == "mtllib") return (obj_dir / fs::path(name)).parent_path();
+  std::ifstream in(obj_path, std::ios::binary);
+  std::string text;
+  in.seekg(0, std::ios::end);
+  text.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())));
+  in.seekg(0);
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+  for (std::size_t at = text.find("mtllib"); at != std::string::npos; at = text.find("mtllib", at + 1)) {
+    std::size_t start = at;
+    while (start > 0 && blank(text[start - 1])) --start;
+    if (start > 0 && text[start - 1] != '\n') continue;  // not the line's first word
+    std::size_t name = at + 6;
+    if (name < text.size() && !blank(text[name])) continue;  // a longer word, such as "mtllibs"
+    while (name < text.size() && blank(text[name])) ++name;
+    std::size_t end = name;
+    while (end < text.size() && !blank(text[end]) && text[end] != '\n') ++end;
+    if (end > name) return (obj_dir / fs::path(text.substr(name, end - name))).parent_path();
   }
   return obj_dir;
 }
@@ -92,8 +105,41 @@ Material convert_material(const tinyobj::material_t& m, const fs::path& folder, 
 struct MeshBuilder {
   Mesh mesh;
   std::string name;
-  std::map<std::tuple<int, int, int>, std::uint32_t> vertex_of;
+  std::uint32_t id = 0;  // the order of creation
   bool any_uv = false;
+};
+
+// Welding: one vertex per distinct (position, uv, normal) triple within one mesh. The vertices made
+// from a position are chained, newest first (a position seldom has more than a few), which finds a
+// triple without hashing or a tree: first_of[position] → vertex → next → ...
+class Welder {
+ public:
+  explicit Welder(std::size_t position_count) : first_of_(position_count, kNone) {}
+
+  // The vertex of `builder` made from this triple, or kNone.
+  std::uint32_t find(std::uint32_t builder, const tinyobj::index_t& idx) const {
+    for (std::uint32_t k = first_of_[static_cast<std::size_t>(idx.vertex_index)]; k != kNone; k = made_[k].next) {
+      const Made& m = made_[k];
+      if (m.builder == builder && m.uv == idx.texcoord_index && m.normal == idx.normal_index) return m.vertex;
+    }
+    return kNone;
+  }
+  void add(std::uint32_t builder, const tinyobj::index_t& idx, std::uint32_t vertex) {
+    std::uint32_t& first = first_of_[static_cast<std::size_t>(idx.vertex_index)];
+    made_.push_back(Made{builder, idx.texcoord_index, idx.normal_index, vertex, first});
+    first = static_cast<std::uint32_t>(made_.size() - 1);
+  }
+
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+ private:
+  struct Made {
+    std::uint32_t builder;
+    int uv, normal;
+    std::uint32_t vertex, next;
+  };
+  std::vector<std::uint32_t> first_of_;
+  std::vector<Made> made_;
 };
 
 // tinyobj reads bytes; a UTF-16 file would come out as an empty or garbled model.
@@ -156,6 +202,9 @@ ModelData load_obj(const std::string& path) {
 
   // Faces without a (known) material get index material_count: finish_model gives them a default one.
   std::map<std::pair<std::size_t, int>, MeshBuilder> builders;
+  Welder welder(static_cast<std::size_t>(position_count));
+  MeshBuilder* last = nullptr;  // consecutive faces mostly share a builder: skip the map for them
+  std::pair<std::size_t, int> last_key{0, 0};
   for (std::size_t s = 0; s < reader.GetShapes().size(); ++s) {
     const tinyobj::shape_t& shape = reader.GetShapes()[s];
     std::size_t corner = 0;
@@ -167,7 +216,14 @@ ModelData load_obj(const std::string& path) {
       }
       int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
       if (material < 0 || material >= material_count) material = material_count;
-      MeshBuilder& b = builders[{s, material}];
+      const std::pair<std::size_t, int> key{s, material};
+      if (!last || key != last_key) {
+        const auto [it, created] = builders.try_emplace(key);
+        if (created) it->second.id = static_cast<std::uint32_t>(builders.size() - 1);
+        last = &it->second;
+        last_key = key;
+      }
+      MeshBuilder& b = *last;
       if (b.name.empty())
         b.name = (shape.name.empty() ? std::string("(unnamed)") : shape.name) +
                  (material < material_count ? " / " + model.materials[static_cast<std::size_t>(material)].name : "");
@@ -179,9 +235,10 @@ ModelData load_obj(const std::string& path) {
         if (idx.normal_index >= normal_count || idx.texcoord_index >= uv_count)
           throw InputError(path, "", fmt::format("face in \"{}\" refers to a normal or texture coordinate the file does not have",
                                                   shape.name));
-        const auto key = std::make_tuple(idx.vertex_index, idx.texcoord_index, idx.normal_index);
-        auto [it, inserted] = b.vertex_of.emplace(key, static_cast<std::uint32_t>(b.mesh.positions.size()));
-        if (inserted) {
+        std::uint32_t vertex = welder.find(b.id, idx);
+        if (vertex == Welder::kNone) {
+          vertex = static_cast<std::uint32_t>(b.mesh.positions.size());
+          welder.add(b.id, idx, vertex);
           const auto* p = &attrib.vertices[3 * static_cast<std::size_t>(idx.vertex_index)];
           const Vec3 position(p[0], p[1], p[2]);
           if (!is_finite(position))
@@ -207,7 +264,7 @@ ModelData load_obj(const std::string& path) {
           }
           b.mesh.uvs.push_back(uv);
         }
-        b.mesh.indices.push_back(it->second);
+        b.mesh.indices.push_back(vertex);
       }
     }
   }
