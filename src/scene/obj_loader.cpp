@@ -2,7 +2,8 @@
 //
 // tinyobj gives one index triple (position, uv, normal) per face corner; we weld equal triples into
 // one vertex and split the faces into one Mesh per (object or group, material), since a Mesh carries
-// one material. tinyobj triangulates n-gons and resolves negative (relative) indices. Normals the file
+// one material. tinyobj triangulates n-gons and resolves negative (relative) indices. A plain file
+// (v/vt/vn/triangles only) is read on every core by parse_plain_obj into the same structures. Normals the file
 // lacks are left zero here: finish_model gives them crease-angle smooth normals (60°).
 #include <algorithm>
 #include <cctype>
@@ -17,6 +18,7 @@
 
 #include "shadelab/core/error.hpp"
 #include "scene/model_loaders.hpp"
+#include "scene/obj_fast_parse.hpp"
 #include "shadelab/image/encode.hpp"
 #include "shadelab/scene/load.hpp"
 
@@ -43,15 +45,8 @@ std::string line_of(const std::string& message) {
 // The folder the .mtl lies in: tinyobj searches the .obj's folder for the `mtllib` name, which may
 // itself have folders in it; texture paths in the .mtl are relative to the .mtl. The name is the
 // word after the first line whose first word is `mtllib` (one pass over the text, no line copies).
-fs::path mtl_folder(const std::string& obj_path) {
+fs::path mtl_folder(const std::string& obj_path, const std::string& text) {
   const fs::path obj_dir = fs::path(obj_path).parent_path();
-  std::ifstream in(obj_path, std::ios::binary);
-  std::string text;
-  in.seekg(0, std::ios::end);
-  text.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())));
-  in.seekg(0);
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
   auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
   for (std::size_t at = text.find("mtllib"); at != std::string::npos; at = text.find("mtllib", at + 1)) {
     std::size_t start = at;
@@ -142,6 +137,18 @@ class Welder {
   std::vector<Made> made_;
 };
 
+// The whole file in one read (empty when it cannot be read: tinyobj then says why).
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  in.seekg(0, std::ios::end);
+  text.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())));
+  in.seekg(0);
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+  return text;
+}
+
 // tinyobj reads bytes; a UTF-16 file would come out as an empty or garbled model.
 void check_encoding(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -162,38 +169,48 @@ namespace detail {
 
 ModelData load_obj(const std::string& path) {
   check_encoding(path);
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = true;
-  config.mtl_search_path = fs::path(path).parent_path().string();
-  if (config.mtl_search_path.empty()) config.mtl_search_path = ".";
+  // A plain file (one mesh of v/vt/vn/triangle lines) is read on every core; any other by tinyobj.
+  const std::string text = read_text(path);
+  tinyobj::attrib_t plain_attrib;
+  std::vector<tinyobj::shape_t> plain_shapes(1);
+  const bool plain = parse_plain_obj(text, 0, plain_attrib, plain_shapes.front());
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) {
-    const std::vector<std::string> errors = split_lines(reader.Error());
-    const std::string what = errors.empty() ? "cannot parse the file" : errors.front();
-    throw InputError(path, line_of(what), "invalid OBJ: " + what);
-  }
-
-  // tinyobj drops faces with indices out of range and only warns: for us that is a broken file.
-  for (const std::string& w : split_lines(reader.Warning()))
-    if (w.find("out of bounds") != std::string::npos || w.find("invalid vertex index") != std::string::npos)
-      throw InputError(path, line_of(w), "a face refers to a vertex that does not exist (expected valid indices)");
-
   ModelData model;
-  // A missing or broken .mtl does not stop a model: tinyobj reports it and uses no material.
-  for (const std::string& w : split_lines(reader.Warning())) model.warnings.push_back(fmt::format("{}: {}", path, w));
-  for (const std::string& e : split_lines(reader.Error())) model.warnings.push_back(fmt::format("{}: {}", path, e));
+  if (!plain) {
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = true;
+    config.mtl_search_path = fs::path(path).parent_path().string();
+    if (config.mtl_search_path.empty()) config.mtl_search_path = ".";
+    if (!reader.ParseFromFile(path, config)) {
+      const std::vector<std::string> errors = split_lines(reader.Error());
+      const std::string what = errors.empty() ? "cannot parse the file" : errors.front();
+      throw InputError(path, line_of(what), "invalid OBJ: " + what);
+    }
 
-  const fs::path folder = mtl_folder(path);
-  for (const tinyobj::material_t& m : reader.GetMaterials()) {
-    model.materials.push_back(convert_material(m, folder, model.warnings));
-    for (const std::string* map : {&model.materials.back().front.diffuse_map, &model.materials.back().front.bump_map,
-                                   &model.materials.back().front.normal_map})
-      if (!map->empty() && std::find(model.textures.begin(), model.textures.end(), *map) == model.textures.end())
-        model.textures.push_back(*map);
+    // tinyobj drops faces with indices out of range and only warns: for us that is a broken file.
+    for (const std::string& w : split_lines(reader.Warning()))
+      if (w.find("out of bounds") != std::string::npos || w.find("invalid vertex index") != std::string::npos)
+        throw InputError(path, line_of(w), "a face refers to a vertex that does not exist (expected valid indices)");
+
+    // A missing or broken .mtl does not stop a model: tinyobj reports it and uses no material.
+    for (const std::string& w : split_lines(reader.Warning())) model.warnings.push_back(fmt::format("{}: {}", path, w));
+    for (const std::string& e : split_lines(reader.Error())) model.warnings.push_back(fmt::format("{}: {}", path, e));
+
+    if (!reader.GetMaterials().empty()) {
+      const fs::path folder = mtl_folder(path, text);
+      for (const tinyobj::material_t& m : reader.GetMaterials()) {
+        model.materials.push_back(convert_material(m, folder, model.warnings));
+        for (const std::string* map : {&model.materials.back().front.diffuse_map, &model.materials.back().front.bump_map,
+                                       &model.materials.back().front.normal_map})
+          if (!map->empty() && std::find(model.textures.begin(), model.textures.end(), *map) == model.textures.end())
+            model.textures.push_back(*map);
+      }
+    }
   }
 
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  const tinyobj::attrib_t& attrib = plain ? plain_attrib : reader.GetAttrib();
+  const std::vector<tinyobj::shape_t>& shapes = plain ? plain_shapes : reader.GetShapes();
   const int position_count = static_cast<int>(attrib.vertices.size() / 3);
   const int normal_count = static_cast<int>(attrib.normals.size() / 3);
   const int uv_count = static_cast<int>(attrib.texcoords.size() / 2);
@@ -205,8 +222,8 @@ ModelData load_obj(const std::string& path) {
   Welder welder(static_cast<std::size_t>(position_count));
   MeshBuilder* last = nullptr;  // consecutive faces mostly share a builder: skip the map for them
   std::pair<std::size_t, int> last_key{0, 0};
-  for (std::size_t s = 0; s < reader.GetShapes().size(); ++s) {
-    const tinyobj::shape_t& shape = reader.GetShapes()[s];
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    const tinyobj::shape_t& shape = shapes[s];
     std::size_t corner = 0;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       const std::size_t n = shape.mesh.num_face_vertices[f];
