@@ -132,6 +132,13 @@ bool read_line(const char* begin, const char* end, Piece& piece) {
 }
 
 void read_piece(const char* begin, const char* end, Piece& piece) {
+  // Room for as many elements as the piece could hold ("v 1 2 3" is 8 bytes for 3 numbers), so the
+  // vectors never regrow: only the pages that are filled are ever touched.
+  const auto most = static_cast<std::size_t>(end - begin) * 3 / 8 + 3;
+  piece.positions.reserve(most);
+  piece.normals.reserve(most);
+  piece.uvs.reserve(most);
+  piece.corners.reserve(most);
   while (begin < end) {
     const char* line_end = begin;
     while (line_end < end && *line_end != '\n') ++line_end;

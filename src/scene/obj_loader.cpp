@@ -7,11 +7,14 @@
 // lacks are left zero here: finish_model gives them crease-angle smooth normals (60°).
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <regex>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
@@ -45,10 +48,10 @@ std::string line_of(const std::string& message) {
 // The folder the .mtl lies in: tinyobj searches the .obj's folder for the `mtllib` name, which may
 // itself have folders in it; texture paths in the .mtl are relative to the .mtl. The name is the
 // word after the first line whose first word is `mtllib` (one pass over the text, no line copies).
-fs::path mtl_folder(const std::string& obj_path, const std::string& text) {
+fs::path mtl_folder(const std::string& obj_path, std::string_view text) {
   const fs::path obj_dir = fs::path(obj_path).parent_path();
   auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
-  for (std::size_t at = text.find("mtllib"); at != std::string::npos; at = text.find("mtllib", at + 1)) {
+  for (std::size_t at = text.find("mtllib"); at != std::string_view::npos; at = text.find("mtllib", at + 1)) {
     std::size_t start = at;
     while (start > 0 && blank(text[start - 1])) --start;
     if (start > 0 && text[start - 1] != '\n') continue;  // not the line's first word
@@ -57,7 +60,7 @@ fs::path mtl_folder(const std::string& obj_path, const std::string& text) {
     while (name < text.size() && blank(text[name])) ++name;
     std::size_t end = name;
     while (end < text.size() && !blank(text[end]) && text[end] != '\n') ++end;
-    if (end > name) return (obj_dir / fs::path(text.substr(name, end - name))).parent_path();
+    if (end > name) return (obj_dir / fs::path(std::string(text.substr(name, end - name)))).parent_path();
   }
   return obj_dir;
 }
@@ -137,15 +140,22 @@ class Welder {
   std::vector<Made> made_;
 };
 
-// The whole file in one read (empty when it cannot be read: tinyobj then says why).
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text;
-  in.seekg(0, std::ios::end);
-  text.resize(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())));
-  in.seekg(0);
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+// The whole file in one read, into memory that is not zero-filled first (9.6 MB for the
+// benchmark torus); empty when it cannot be read: tinyobj then says why.
+struct FileText {
+  std::unique_ptr<char[]> bytes;
+  std::size_t size = 0;
+  std::string_view view() const { return {bytes.get(), size}; }
+};
+
+FileText read_text(const std::string& path) {
+  FileText text;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  if (!file || std::fseek(file.get(), 0, SEEK_END) != 0) return text;
+  const long size = std::ftell(file.get());
+  if (size <= 0 || std::fseek(file.get(), 0, SEEK_SET) != 0) return text;
+  text.bytes.reset(new char[static_cast<std::size_t>(size)]);
+  text.size = std::fread(text.bytes.get(), 1, static_cast<std::size_t>(size), file.get());
   return text;
 }
 
@@ -170,10 +180,10 @@ namespace detail {
 ModelData load_obj(const std::string& path) {
   check_encoding(path);
   // A plain file (one mesh of v/vt/vn/triangle lines) is read on every core; any other by tinyobj.
-  const std::string text = read_text(path);
+  const FileText text = read_text(path);
   tinyobj::attrib_t plain_attrib;
   std::vector<tinyobj::shape_t> plain_shapes(1);
-  const bool plain = parse_plain_obj(text, 0, plain_attrib, plain_shapes.front());
+  const bool plain = parse_plain_obj(text.view(), 0, plain_attrib, plain_shapes.front());
   tinyobj::ObjReader reader;
   ModelData model;
   if (!plain) {
@@ -198,7 +208,7 @@ ModelData load_obj(const std::string& path) {
     for (const std::string& e : split_lines(reader.Error())) model.warnings.push_back(fmt::format("{}: {}", path, e));
 
     if (!reader.GetMaterials().empty()) {
-      const fs::path folder = mtl_folder(path, text);
+      const fs::path folder = mtl_folder(path, text.view());
       for (const tinyobj::material_t& m : reader.GetMaterials()) {
         model.materials.push_back(convert_material(m, folder, model.warnings));
         for (const std::string* map : {&model.materials.back().front.diffuse_map, &model.materials.back().front.bump_map,
@@ -236,7 +246,15 @@ ModelData load_obj(const std::string& path) {
       const std::pair<std::size_t, int> key{s, material};
       if (!last || key != last_key) {
         const auto [it, created] = builders.try_emplace(key);
-        if (created) it->second.id = static_cast<std::uint32_t>(builders.size() - 1);
+        if (created) {
+          it->second.id = static_cast<std::uint32_t>(builders.size() - 1);
+          if (builders.size() == 1) {  // most files are one mesh: room for all of it, no regrowing
+            Mesh& m = it->second.mesh;
+            for (auto* v : {&m.positions, &m.normals}) v->reserve(static_cast<std::size_t>(position_count));
+            m.uvs.reserve(static_cast<std::size_t>(position_count));
+            m.indices.reserve(shape.mesh.indices.size());
+          }
+        }
         last = &it->second;
         last_key = key;
       }
