@@ -2,22 +2,26 @@
 //
 // tinyobj gives one index triple (position, uv, normal) per face corner; we weld equal triples into
 // one vertex and split the faces into one Mesh per (object or group, material), since a Mesh carries
-// one material. tinyobj triangulates n-gons and resolves negative (relative) indices. Normals the file
+// one material. tinyobj triangulates n-gons and resolves negative (relative) indices. A plain file
+// (v/vt/vn/triangles only) is read on every core by parse_plain_obj into the same structures. Normals the file
 // lacks are left zero here: finish_model gives them crease-angle smooth normals (60°).
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <regex>
 #include <sstream>
-#include <tuple>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
 
 #include "shadelab/core/error.hpp"
 #include "scene/model_loaders.hpp"
+#include "scene/obj_fast_parse.hpp"
 #include "shadelab/image/encode.hpp"
 #include "shadelab/scene/load.hpp"
 
@@ -42,14 +46,21 @@ std::string line_of(const std::string& message) {
 }
 
 // The folder the .mtl lies in: tinyobj searches the .obj's folder for the `mtllib` name, which may
-// itself have folders in it; texture paths in the .mtl are relative to the .mtl.
-fs::path mtl_folder(const std::string& obj_path) {
+// itself have folders in it; texture paths in the .mtl are relative to the .mtl. The name is the
+// word after the first line whose first word is `mtllib` (one pass over the text, no line copies).
+fs::path mtl_folder(const std::string& obj_path, std::string_view text) {
   const fs::path obj_dir = fs::path(obj_path).parent_path();
-  std::ifstream in(obj_path);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream words(line);
-    std::string keyword, name;
-    if (words >> keyword >> name && keyword == "mtllib") return (obj_dir / fs::path(name)).parent_path();
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+  for (std::size_t at = text.find("mtllib"); at != std::string_view::npos; at = text.find("mtllib", at + 1)) {
+    std::size_t start = at;
+    while (start > 0 && blank(text[start - 1])) --start;
+    if (start > 0 && text[start - 1] != '\n') continue;  // not the line's first word
+    std::size_t name = at + 6;
+    if (name < text.size() && !blank(text[name])) continue;  // a longer word, such as "mtllibs"
+    while (name < text.size() && blank(text[name])) ++name;
+    std::size_t end = name;
+    while (end < text.size() && !blank(text[end]) && text[end] != '\n') ++end;
+    if (end > name) return (obj_dir / fs::path(std::string(text.substr(name, end - name)))).parent_path();
   }
   return obj_dir;
 }
@@ -92,9 +103,61 @@ Material convert_material(const tinyobj::material_t& m, const fs::path& folder, 
 struct MeshBuilder {
   Mesh mesh;
   std::string name;
-  std::map<std::tuple<int, int, int>, std::uint32_t> vertex_of;
+  std::uint32_t id = 0;  // the order of creation
   bool any_uv = false;
 };
+
+// Welding: one vertex per distinct (position, uv, normal) triple within one mesh. The vertices made
+// from a position are chained, newest first (a position seldom has more than a few), which finds a
+// triple without hashing or a tree: first_of[position] → vertex → next → ...
+class Welder {
+ public:
+  explicit Welder(std::size_t position_count) : first_of_(position_count, kNone) {}
+
+  // The vertex of `builder` made from this triple, or kNone.
+  std::uint32_t find(std::uint32_t builder, const tinyobj::index_t& idx) const {
+    for (std::uint32_t k = first_of_[static_cast<std::size_t>(idx.vertex_index)]; k != kNone; k = made_[k].next) {
+      const Made& m = made_[k];
+      if (m.builder == builder && m.uv == idx.texcoord_index && m.normal == idx.normal_index) return m.vertex;
+    }
+    return kNone;
+  }
+  void add(std::uint32_t builder, const tinyobj::index_t& idx, std::uint32_t vertex) {
+    std::uint32_t& first = first_of_[static_cast<std::size_t>(idx.vertex_index)];
+    made_.push_back(Made{builder, idx.texcoord_index, idx.normal_index, vertex, first});
+    first = static_cast<std::uint32_t>(made_.size() - 1);
+  }
+
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+ private:
+  struct Made {
+    std::uint32_t builder;
+    int uv, normal;
+    std::uint32_t vertex, next;
+  };
+  std::vector<std::uint32_t> first_of_;
+  std::vector<Made> made_;
+};
+
+// The whole file in one read, into memory that is not zero-filled first (9.6 MB for the
+// benchmark torus); empty when it cannot be read: tinyobj then says why.
+struct FileText {
+  std::unique_ptr<char[]> bytes;
+  std::size_t size = 0;
+  std::string_view view() const { return {bytes.get(), size}; }
+};
+
+FileText read_text(const std::string& path) {
+  FileText text;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  if (!file || std::fseek(file.get(), 0, SEEK_END) != 0) return text;
+  const long size = std::ftell(file.get());
+  if (size <= 0 || std::fseek(file.get(), 0, SEEK_SET) != 0) return text;
+  text.bytes.reset(new char[static_cast<std::size_t>(size)]);
+  text.size = std::fread(text.bytes.get(), 1, static_cast<std::size_t>(size), file.get());
+  return text;
+}
 
 // tinyobj reads bytes; a UTF-16 file would come out as an empty or garbled model.
 void check_encoding(const std::string& path) {
@@ -116,38 +179,48 @@ namespace detail {
 
 ModelData load_obj(const std::string& path) {
   check_encoding(path);
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = true;
-  config.mtl_search_path = fs::path(path).parent_path().string();
-  if (config.mtl_search_path.empty()) config.mtl_search_path = ".";
+  // A plain file (one mesh of v/vt/vn/triangle lines) is read on every core; any other by tinyobj.
+  const FileText text = read_text(path);
+  tinyobj::attrib_t plain_attrib;
+  std::vector<tinyobj::shape_t> plain_shapes(1);
+  const bool plain = parse_plain_obj(text.view(), 0, plain_attrib, plain_shapes.front());
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) {
-    const std::vector<std::string> errors = split_lines(reader.Error());
-    const std::string what = errors.empty() ? "cannot parse the file" : errors.front();
-    throw InputError(path, line_of(what), "invalid OBJ: " + what);
-  }
-
-  // tinyobj drops faces with indices out of range and only warns: for us that is a broken file.
-  for (const std::string& w : split_lines(reader.Warning()))
-    if (w.find("out of bounds") != std::string::npos || w.find("invalid vertex index") != std::string::npos)
-      throw InputError(path, line_of(w), "a face refers to a vertex that does not exist (expected valid indices)");
-
   ModelData model;
-  // A missing or broken .mtl does not stop a model: tinyobj reports it and uses no material.
-  for (const std::string& w : split_lines(reader.Warning())) model.warnings.push_back(fmt::format("{}: {}", path, w));
-  for (const std::string& e : split_lines(reader.Error())) model.warnings.push_back(fmt::format("{}: {}", path, e));
+  if (!plain) {
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = true;
+    config.mtl_search_path = fs::path(path).parent_path().string();
+    if (config.mtl_search_path.empty()) config.mtl_search_path = ".";
+    if (!reader.ParseFromFile(path, config)) {
+      const std::vector<std::string> errors = split_lines(reader.Error());
+      const std::string what = errors.empty() ? "cannot parse the file" : errors.front();
+      throw InputError(path, line_of(what), "invalid OBJ: " + what);
+    }
 
-  const fs::path folder = mtl_folder(path);
-  for (const tinyobj::material_t& m : reader.GetMaterials()) {
-    model.materials.push_back(convert_material(m, folder, model.warnings));
-    for (const std::string* map : {&model.materials.back().front.diffuse_map, &model.materials.back().front.bump_map,
-                                   &model.materials.back().front.normal_map})
-      if (!map->empty() && std::find(model.textures.begin(), model.textures.end(), *map) == model.textures.end())
-        model.textures.push_back(*map);
+    // tinyobj drops faces with indices out of range and only warns: for us that is a broken file.
+    for (const std::string& w : split_lines(reader.Warning()))
+      if (w.find("out of bounds") != std::string::npos || w.find("invalid vertex index") != std::string::npos)
+        throw InputError(path, line_of(w), "a face refers to a vertex that does not exist (expected valid indices)");
+
+    // A missing or broken .mtl does not stop a model: tinyobj reports it and uses no material.
+    for (const std::string& w : split_lines(reader.Warning())) model.warnings.push_back(fmt::format("{}: {}", path, w));
+    for (const std::string& e : split_lines(reader.Error())) model.warnings.push_back(fmt::format("{}: {}", path, e));
+
+    if (!reader.GetMaterials().empty()) {
+      const fs::path folder = mtl_folder(path, text.view());
+      for (const tinyobj::material_t& m : reader.GetMaterials()) {
+        model.materials.push_back(convert_material(m, folder, model.warnings));
+        for (const std::string* map : {&model.materials.back().front.diffuse_map, &model.materials.back().front.bump_map,
+                                       &model.materials.back().front.normal_map})
+          if (!map->empty() && std::find(model.textures.begin(), model.textures.end(), *map) == model.textures.end())
+            model.textures.push_back(*map);
+      }
+    }
   }
 
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  const tinyobj::attrib_t& attrib = plain ? plain_attrib : reader.GetAttrib();
+  const std::vector<tinyobj::shape_t>& shapes = plain ? plain_shapes : reader.GetShapes();
   const int position_count = static_cast<int>(attrib.vertices.size() / 3);
   const int normal_count = static_cast<int>(attrib.normals.size() / 3);
   const int uv_count = static_cast<int>(attrib.texcoords.size() / 2);
@@ -156,8 +229,11 @@ ModelData load_obj(const std::string& path) {
 
   // Faces without a (known) material get index material_count: finish_model gives them a default one.
   std::map<std::pair<std::size_t, int>, MeshBuilder> builders;
-  for (std::size_t s = 0; s < reader.GetShapes().size(); ++s) {
-    const tinyobj::shape_t& shape = reader.GetShapes()[s];
+  Welder welder(static_cast<std::size_t>(position_count));
+  MeshBuilder* last = nullptr;  // consecutive faces mostly share a builder: skip the map for them
+  std::pair<std::size_t, int> last_key{0, 0};
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    const tinyobj::shape_t& shape = shapes[s];
     std::size_t corner = 0;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       const std::size_t n = shape.mesh.num_face_vertices[f];
@@ -167,7 +243,22 @@ ModelData load_obj(const std::string& path) {
       }
       int material = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
       if (material < 0 || material >= material_count) material = material_count;
-      MeshBuilder& b = builders[{s, material}];
+      const std::pair<std::size_t, int> key{s, material};
+      if (!last || key != last_key) {
+        const auto [it, created] = builders.try_emplace(key);
+        if (created) {
+          it->second.id = static_cast<std::uint32_t>(builders.size() - 1);
+          if (builders.size() == 1) {  // most files are one mesh: room for all of it, no regrowing
+            Mesh& m = it->second.mesh;
+            for (auto* v : {&m.positions, &m.normals}) v->reserve(static_cast<std::size_t>(position_count));
+            m.uvs.reserve(static_cast<std::size_t>(position_count));
+            m.indices.reserve(shape.mesh.indices.size());
+          }
+        }
+        last = &it->second;
+        last_key = key;
+      }
+      MeshBuilder& b = *last;
       if (b.name.empty())
         b.name = (shape.name.empty() ? std::string("(unnamed)") : shape.name) +
                  (material < material_count ? " / " + model.materials[static_cast<std::size_t>(material)].name : "");
@@ -179,9 +270,10 @@ ModelData load_obj(const std::string& path) {
         if (idx.normal_index >= normal_count || idx.texcoord_index >= uv_count)
           throw InputError(path, "", fmt::format("face in \"{}\" refers to a normal or texture coordinate the file does not have",
                                                   shape.name));
-        const auto key = std::make_tuple(idx.vertex_index, idx.texcoord_index, idx.normal_index);
-        auto [it, inserted] = b.vertex_of.emplace(key, static_cast<std::uint32_t>(b.mesh.positions.size()));
-        if (inserted) {
+        std::uint32_t vertex = welder.find(b.id, idx);
+        if (vertex == Welder::kNone) {
+          vertex = static_cast<std::uint32_t>(b.mesh.positions.size());
+          welder.add(b.id, idx, vertex);
           const auto* p = &attrib.vertices[3 * static_cast<std::size_t>(idx.vertex_index)];
           const Vec3 position(p[0], p[1], p[2]);
           if (!is_finite(position))
@@ -207,7 +299,7 @@ ModelData load_obj(const std::string& path) {
           }
           b.mesh.uvs.push_back(uv);
         }
-        b.mesh.indices.push_back(it->second);
+        b.mesh.indices.push_back(vertex);
       }
     }
   }
