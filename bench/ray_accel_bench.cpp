@@ -25,45 +25,18 @@
 #include "shadelab/ray/ray_caster.hpp"
 #include "shadelab/ray/world.hpp"
 #include "shadelab/scene/primitives.hpp"
+#include "shadelab/tools/bench.hpp"
 
 namespace {
 
 using namespace shadelab;
 using Clock = std::chrono::steady_clock;
 
+// The benchmark torus (tools/bench.hpp), ray-cast with Phong shading.
 Scene torus_scene(int u, int v, int lights) {
-  Scene scene;
-  scene.name = "torus";
-  scene.meshes.push_back(make_torus(1.0f, 0.4f, u, v));
-  Material m;
-  m.front.ambient = m.front.diffuse = Vec3(0.8f, 0.5f, 0.25f);
-  m.front.specular = Vec3(0.5f);
-  m.front.shininess = 32.0f;
-  m.back = m.front;
-  scene.materials.push_back(m);
-  scene.objects.push_back(Object{0, 0, Mat4(1.0f)});
-  const Vec3 colours[8] = {{1, 1, 1},       {.25f, .08f, .08f}, {.08f, .25f, .08f}, {.08f, .08f, .25f},
-                           {.25f, .25f, .08f}, {.25f, .08f, .25f}, {.08f, .25f, .25f}, {.25f, .15f, .05f}};
-  for (int k = 0; k < lights; ++k) {
-    const float theta = std::numbers::pi_v<float> / 3.0f + static_cast<float>(k) * std::numbers::pi_v<float> / 4.0f;
-    GlLight light;
-    light.position = Vec4(3.0f * std::cos(theta), 2.5f, 3.0f * std::sin(theta), 1.0f);
-    light.ambient = 0.05f * colours[k];
-    light.diffuse = light.specular = colours[k];
-    scene.lights.push_back(Light{light});
-  }
-  scene.camera.eye = Vec3(0.0f, 2.0f, 3.0f);
-  scene.camera.target = Vec3(0.0f);
-  scene.camera.fov_y = 45.0f;
-  scene.settings.width = 1920;
-  scene.settings.height = 1080;
-  scene.settings.lighting = LightingModel::gl;
-  scene.settings.shading = ShadingModel::phong;
+  Scene scene = benchmark_torus_scene(u, v, lights);
   scene.settings.backend = Backend::ray;
-  scene.settings.ambient = Vec3(0.1f);
-  scene.settings.local_viewer = true;
-  scene.settings.cull = CullMode::back;
-  scene.settings.shadows = true;
+  scene.settings.shading = ShadingModel::phong;
   return scene;
 }
 
