@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -140,6 +141,28 @@ void parallel_for(std::size_t count, int threads, const std::function<void(std::
   WorkerPool& pool = worker_pool();
   if (workers - 1 > pool.size() || !pool.try_run(job, workers - 1)) run_on_new_threads(job, workers);
   if (job.failure) std::rethrow_exception(job.failure);
+}
+
+TileGrid make_tile_grid(int width, int height, int tile_size) {
+  assert(width >= 0 && height >= 0 && tile_size > 0);
+  return TileGrid{width, height, tile_size, (width + tile_size - 1) / tile_size, (height + tile_size - 1) / tile_size};
+}
+
+PixelRect TileGrid::tile_rect(std::size_t index) const {
+  const int tx = static_cast<int>(index % static_cast<std::size_t>(columns));
+  const int ty = static_cast<int>(index / static_cast<std::size_t>(columns));
+  return PixelRect{tx * tile_size, ty * tile_size, std::min(width, (tx + 1) * tile_size) - 1,
+                   std::min(height, (ty + 1) * tile_size) - 1};
+}
+
+void parallel_for_tiles(const TileGrid& grid, int threads, const std::function<void(std::size_t, const PixelRect&)>& fn) {
+  parallel_for(grid.tile_count(), threads, [&](std::size_t tile) { fn(tile, grid.tile_rect(tile)); });
+}
+
+void parallel_for_tiles(int width, int height, int tile_size, int threads,
+                        const std::function<void(const PixelRect&)>& fn) {
+  const TileGrid grid = make_tile_grid(width, height, tile_size);
+  parallel_for(grid.tile_count(), threads, [&](std::size_t tile) { fn(grid.tile_rect(tile)); });
 }
 
 }  // namespace shadelab

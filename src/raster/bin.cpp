@@ -1,21 +1,7 @@
 #include "shadelab/raster/bin.hpp"
 
-#include <algorithm>
-#include <cassert>
 
 namespace shadelab {
-
-TileGrid make_tile_grid(int width, int height) {
-  assert(width > 0 && height > 0);
-  return TileGrid{width, height, (width + kTileSize - 1) / kTileSize, (height + kTileSize - 1) / kTileSize};
-}
-
-PixelRect TileGrid::tile_rect(std::size_t index) const {
-  const int tx = static_cast<int>(index % static_cast<std::size_t>(columns));
-  const int ty = static_cast<int>(index / static_cast<std::size_t>(columns));
-  return PixelRect{tx * kTileSize, ty * kTileSize, std::min(width, (tx + 1) * kTileSize) - 1,
-                   std::min(height, (ty + 1) * kTileSize) - 1};
-}
 
 TileBins bin_triangles(std::span<const PixelRect> bounds, const TileGrid& grid) {
   TileBins bins;
@@ -30,9 +16,10 @@ void bin_triangles(std::span<const PixelRect> bounds, const TileGrid& grid, Tile
   // Two passes of a counting sort: count per tile, prefix-sum, then fill in submission order. Most
   // triangles touch one tile: that case skips the loops.
   const std::size_t columns = static_cast<std::size_t>(grid.columns);
+  const int size = grid.tile_size;
   auto for_each_tile = [&](const PixelRect& r, auto&& f) {
-    const int tx0 = r.min_x / kTileSize, ty0 = r.min_y / kTileSize;
-    const int tx1 = r.max_x / kTileSize, ty1 = r.max_y / kTileSize;
+    const int tx0 = r.min_x / size, ty0 = r.min_y / size;
+    const int tx1 = r.max_x / size, ty1 = r.max_y / size;
     if (tx0 == tx1 && ty0 == ty1) {
       f(static_cast<std::size_t>(ty0) * columns + static_cast<std::size_t>(tx0));
       return;

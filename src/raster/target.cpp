@@ -98,7 +98,7 @@ void RenderTarget::clear_tile_depth(std::size_t tile, const PixelRect& rect) {
 void RenderTarget::finish_depth_clear(int threads) {
   if (depth_pending_.empty()) return;
   const TileGrid grid = make_tile_grid(width(), height());
-  parallel_for(grid.tile_count(), threads, [&](std::size_t tile) { prepare_tile(tile, grid.tile_rect(tile)); });
+  parallel_for_tiles(grid, threads, [&](std::size_t tile, const PixelRect& rect) { prepare_tile(tile, rect); });
   depth_pending_.clear();
 }
 

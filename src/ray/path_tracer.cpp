@@ -331,13 +331,11 @@ PathResult render_path(const Scene& scene, const RenderSettings& settings, const
   PathResult result;
   result.stats.build_seconds = std::chrono::duration<double>(start - build_start).count();
   const int width = settings.width, height = settings.height;
-  const int tiles_x = (width + kTileSize - 1) / kTileSize;
-  const int tiles_y = (height + kTileSize - 1) / kTileSize;
-  const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
+  const TileGrid tiles = make_tile_grid(width, height, kTileSize);
   std::vector<DVec3> sum(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), DVec3(0.0));
   // Transparent: the camera rays that hit, per pixel; `sum` then holds only theirs (colour not premultiplied).
   std::vector<std::uint32_t> hits(settings.transparent ? sum.size() : 0, 0);
-  std::vector<std::uint64_t> tile_rays(tile_count, 0);
+  std::vector<std::uint64_t> tile_rays(tiles.tile_count(), 0);
 
   auto average = [&](int samples) {
     Image image(width, height, Vec3(0.0f));
@@ -360,12 +358,10 @@ PathResult render_path(const Scene& scene, const RenderSettings& settings, const
   while (done < total) {
     const int pass = std::min({total - done, kMaxPassSamples, every});
     // Each pixel adds its samples in index order, so the sums do not depend on the thread count.
-    parallel_for(tile_count, settings.threads, [&](std::size_t tile) {
-      const int x0 = static_cast<int>(tile % static_cast<std::size_t>(tiles_x)) * kTileSize;
-      const int y0 = static_cast<int>(tile / static_cast<std::size_t>(tiles_x)) * kTileSize;
+    parallel_for_tiles(tiles, settings.threads, [&](std::size_t tile, const PixelRect& rect) {
       std::uint64_t rays = 0;
-      for (int y = y0; y < std::min(y0 + kTileSize, height); ++y)
-        for (int x = x0; x < std::min(x0 + kTileSize, width); ++x) {
+      for (int y = rect.min_y; y <= rect.max_y; ++y)
+        for (int x = rect.min_x; x <= rect.max_x; ++x) {
           const std::size_t pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
           for (int s = done; s < done + pass; ++s) {
             Rng rng(settings.seed, pixel, static_cast<std::uint64_t>(s));

@@ -407,22 +407,17 @@ Image render_ray(const Scene& scene, const RenderSettings& settings, const Textu
   const RayCaster caster(scene, settings, textures, world);
   Image image(settings.width, settings.height, settings.background);
   if (settings.transparent) image.alpha.assign(image.pixels.size(), 0.0f);
-  const int tiles_x = (settings.width + kTileSize - 1) / kTileSize;
-  const int tiles_y = (settings.height + kTileSize - 1) / kTileSize;
-  parallel_for(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y), settings.threads,
-               [&](std::size_t tile) {
-                 RayCaster::Scratch scratch{std::vector<std::uint8_t>(caster.lights.size(), 1),
-                                            std::vector<ShadingLight>(caster.lights.size()), false};
-                 const int x0 = static_cast<int>(tile % static_cast<std::size_t>(tiles_x)) * kTileSize;
-                 const int y0 = static_cast<int>(tile / static_cast<std::size_t>(tiles_x)) * kTileSize;
-                 for (int y = y0; y < std::min(y0 + kTileSize, settings.height); ++y)
-                   for (int x = x0; x < std::min(x0 + kTileSize, settings.width); ++x) {
-                     const Ray ray = camera_ray(scene.camera, settings.width, settings.height,
-                                                static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
-                     image.at(x, y) = caster.trace(ray, scratch);
-                     if (settings.transparent) image.alpha[image.index(x, y)] = scratch.hit ? 1.0f : 0.0f;
-                   }
-               });
+  parallel_for_tiles(settings.width, settings.height, kTileSize, settings.threads, [&](const PixelRect& tile) {
+    RayCaster::Scratch scratch{std::vector<std::uint8_t>(caster.lights.size(), 1),
+                               std::vector<ShadingLight>(caster.lights.size()), false};
+    for (int y = tile.min_y; y <= tile.max_y; ++y)
+      for (int x = tile.min_x; x <= tile.max_x; ++x) {
+        const Ray ray = camera_ray(scene.camera, settings.width, settings.height, static_cast<float>(x) + 0.5f,
+                                   static_cast<float>(y) + 0.5f);
+        image.at(x, y) = caster.trace(ray, scratch);
+        if (settings.transparent) image.alpha[image.index(x, y)] = scratch.hit ? 1.0f : 0.0f;
+      }
+  });
   return image;
 }
 

@@ -1,6 +1,7 @@
 // shadelab/raster/bin.hpp — screen tiles and the binning of triangles to them.
 //
-// Owns: TileGrid (the screen cut into kTileSize² tiles, the unit of parallel rasterization) and TileBins,
+// Owns: the rasterizer's tile size (its TileGrid, core's parallel.hpp, is the unit of parallel
+// rasterization) and TileBins,
 // one chunk's triangles sorted by tile (a counting sort, so each tile's list keeps submission order).
 // Rasterizing every tile by walking the chunks in order and each chunk's list for that tile gives every
 // pixel its triangles in submission order, whatever the number of threads: images are bit-for-bit equal.
@@ -10,22 +11,15 @@
 #include <span>
 #include <vector>
 
+#include "shadelab/core/parallel.hpp"
 #include "shadelab/raster/target.hpp"
 
 namespace shadelab {
 
 inline constexpr int kTileSize = 64;
 
-struct TileGrid {
-  int width = 0, height = 0;   // pixels
-  int columns = 0, rows = 0;   // tiles
-
-  std::size_t tile_count() const { return static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows); }
-  // The pixels of tile `index` (row-major over tiles), clipped to the image.
-  PixelRect tile_rect(std::size_t index) const;
-};
-
-TileGrid make_tile_grid(int width, int height);
+// The screen cut into kTileSize² tiles.
+inline TileGrid make_tile_grid(int width, int height) { return make_tile_grid(width, height, kTileSize); }
 
 // The triangles of one chunk, by tile: tile t holds triangles[offsets[t] .. offsets[t+1]).
 struct TileBins {

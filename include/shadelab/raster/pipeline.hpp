@@ -56,8 +56,7 @@ void draw(const S& shader, const MeshView& mesh, RenderTarget& target, const Dra
       for (std::size_t t = begin; t < end; ++t) setup_triangle_pieces(shader, shaded, mesh, t, viewport, options, chunk);
       bin_triangles(chunk.bounds, grid, chunk.bins);
     });
-    parallel_for(grid.tile_count(), options.threads, [&](std::size_t tile) {  // 7. tiles: depth test, fragments
-      const PixelRect rect = grid.tile_rect(tile);
+    parallel_for_tiles(grid, options.threads, [&](std::size_t tile, const PixelRect& rect) {  // 7. tiles: depth test, fragments
       bool touched = false;  // a deferred depth clear (target.hpp) waits for a tile's first triangle
       for (std::size_t c = 0; c < batch_chunks && !touched; ++c) touched = !chunks[c].bins.triangles_in(tile).empty();
       if (!touched) return;

@@ -1,8 +1,9 @@
 // shadelab/raster/target.hpp — what a draw reads (a mesh view, options) and writes (a render target).
 //
 // Owns: RenderTarget (the linear colour image and its depth buffer, kept apart: the depth test touches
-// only depth), MeshView (the vertex attributes of one draw as spans, structure of arrays), DrawOptions,
-// and the pixel rectangles the stages pass around. No stage logic lives here.
+// only depth), MeshView (the vertex attributes of one draw as spans, structure of arrays) and
+// DrawOptions. The pixel rectangles the stages pass around are core's (parallel.hpp). No stage logic
+// lives here.
 #pragma once
 
 #include <algorithm>
@@ -11,23 +12,12 @@
 #include <vector>
 
 #include "shadelab/core/math.hpp"
+#include "shadelab/core/parallel.hpp"  // PixelRect
 #include "shadelab/image/image.hpp"
 #include "shadelab/scene/mesh.hpp"
 #include "shadelab/scene/settings.hpp"
 
 namespace shadelab {
-
-// An inclusive rectangle of pixels; empty when min > max.
-struct PixelRect {
-  int min_x = 0, min_y = 0, max_x = -1, max_y = -1;
-
-  bool empty() const { return min_x > max_x || min_y > max_y; }
-};
-
-inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
-  return PixelRect{std::max(a.min_x, b.min_x), std::max(a.min_y, b.min_y), std::min(a.max_x, b.max_x),
-                   std::min(a.max_y, b.max_y)};
-}
 
 // A colour image with a depth buffer: colour starts as the background, depth as 1 (the far plane).
 struct RenderTarget {
