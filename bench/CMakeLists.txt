@@ -4,6 +4,12 @@ add_executable(shadelab_bench render_bench.cpp)
 target_link_libraries(shadelab_bench PRIVATE shadelab benchmark::benchmark_main)
 shadelab_warnings(shadelab_bench)
 
+# The hot parts alone: vertex stage, triangle setup, small and large triangles, BVH build, primary and
+# shadow rays per ray, on the benchmark torus (bench/stages_bench.cpp).
+add_executable(shadelab_stages_bench stages_bench.cpp)
+target_link_libraries(shadelab_stages_bench PRIVATE shadelab benchmark::benchmark_main)
+shadelab_warnings(shadelab_stages_bench)
+
 # The benchmark scene through Mesa's llvmpipe (OSMesa, a GLSL program), side by side with shadelab's
 # prepared Renderer in one run (docs/performance.md). An optional extra: built only where OSMesa is.
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
