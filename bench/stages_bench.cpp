@@ -105,17 +105,17 @@ struct ColourShader {
   Vec3 fragment(const Varyings<3>& in, const FragmentContext&) const { return in.vec3(0); }
 };
 
-// A grid of right triangles, two per `cell`-pixel square, over a `width` × `height` screen, in NDC.
-Mesh triangle_grid(int width, int height, int cell) {
+// A grid of right triangles, two per cell_x × cell_y-pixel rectangle, over a `width` × `height` screen, in NDC.
+Mesh triangle_grid(int width, int height, int cell_x, int cell_y) {
   Mesh mesh;
   const auto ndc = [&](int x, int y) {
     return Vec3(2.0f * static_cast<float>(x) / static_cast<float>(width) - 1.0f,
                 1.0f - 2.0f * static_cast<float>(y) / static_cast<float>(height), 0.5f);
   };
-  for (int y = 0; y + cell <= height; y += cell)
-    for (int x = 0; x + cell <= width; x += cell) {
+  for (int y = 0; y + cell_y <= height; y += cell_y)
+    for (int x = 0; x + cell_x <= width; x += cell_x) {
       const auto first = static_cast<std::uint32_t>(mesh.positions.size());
-      for (const auto& [dx, dy] : {std::pair{0, 0}, std::pair{cell, 0}, std::pair{0, cell}, std::pair{cell, cell}}) {
+      for (const auto& [dx, dy] : {std::pair{0, 0}, std::pair{cell_x, 0}, std::pair{0, cell_y}, std::pair{cell_x, cell_y}}) {
         mesh.positions.push_back(ndc(x + dx, y + dy));
         mesh.normals.push_back(Vec3(static_cast<float>(x) / static_cast<float>(width),
                                     static_cast<float>(y) / static_cast<float>(height), 0.5f));
@@ -126,8 +126,8 @@ Mesh triangle_grid(int width, int height, int cell) {
   return mesh;
 }
 
-void draw_triangles(benchmark::State& state, int cell, int width, int height) {
-  const Mesh mesh = triangle_grid(width, height, cell);
+void draw_triangles(benchmark::State& state, int cell_x, int cell_y, int width, int height) {
+  const Mesh mesh = triangle_grid(width, height, cell_x, cell_y);
   RenderTarget target(width, height);
   DrawOptions options;
   options.threads = 1;
@@ -137,15 +137,19 @@ void draw_triangles(benchmark::State& state, int cell, int width, int height) {
     benchmark::DoNotOptimize(target.colour.pixels.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(mesh.triangle_count()));
-  state.counters["pixels/tri"] = static_cast<double>(cell * cell) / 2.0;
+  state.counters["pixels/tri"] = static_cast<double>(cell_x) * cell_y / 2.0;
   state.counters["Mpixels/s"] = benchmark::Counter(static_cast<double>(width) * height / 1e6,
                                                    benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // 1–3 pixels a side: the triangles of a million-triangle mesh on a 1080p screen.
-void BM_small_triangles(benchmark::State& state) { draw_triangles(state, static_cast<int>(state.range(0)), 480, 270); }
+// Drawn over a 480 × 270 screen (a quarter of 1080p a side), so one frame is a few hundred thousand.
+void BM_small_triangles(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(0));
+  draw_triangles(state, side, side, 480, 270);
+}
 // Two triangles covering the whole 1920×1080 screen: the fill rate.
-void BM_large_triangles(benchmark::State& state) { draw_triangles(state, kHeight, kHeight * 2, kHeight); }
+void BM_large_triangles(benchmark::State& state) { draw_triangles(state, kWidth, kHeight, kWidth, kHeight); }
 
 // The world-space triangles of the torus, and accelerators built once per size and kind.
 const std::vector<WorldTriangle>& world_triangles(std::int64_t triangles) {

@@ -69,3 +69,14 @@ endif()
 
 # The README's user-shader example runs and writes its picture.
 add_test(NAME examples.lecture_shader COMMAND lecture_shader ${CMAKE_CURRENT_BINARY_DIR}/output/lecture_shader.png)
+
+# DESIGN.md's one-way module graph, read from every #include of src/ and include/shadelab/; the second
+# test runs the same check on a fixture tree with one crossing (ray including raster), which it must name.
+add_test(NAME design.ModuleBoundariesHold
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckModuleIncludes.cmake)
+add_test(NAME design.ModuleBoundariesCatchACrossing
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/module_boundaries
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckModuleIncludes.cmake)
+set_tests_properties(design.ModuleBoundariesCatchACrossing PROPERTIES
+  PASS_REGULAR_EXPRESSION "src/ray/crosses.cpp:2: module ray includes shadelab/raster/bin.hpp"
+  FAIL_REGULAR_EXPRESSION "allowed.hpp")
