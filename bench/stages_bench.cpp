@@ -4,7 +4,9 @@
 //           (assembly, culling, clipping, edge functions and planes), small triangles (half squares of
 //           1–3 pixels a side: ½–4½ pixels each) and large ones (two per full screen) through draw().
 //   ray:    the BVH build of each accelerator at 100k and 1M triangles (all threads, as a frame builds
-//           it), primary rays (the nearest hit, back faces culled) and shadow rays (any hit) per ray.
+//           it; timed by the wall clock, as the CPU column counts the calling thread only), primary rays
+//           (the nearest hit, back faces culled; every fourth pixel each way) and shadow rays (any hit,
+//           toward light 0 from each primary hit whose face sees it), per ray, on one thread.
 // Run: build/bench/shadelab_stages_bench --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
@@ -233,8 +235,8 @@ BENCHMARK(BM_vertex_stage<PhongShader>)->Arg(100'000)->Arg(1'000'000)->Unit(benc
 BENCHMARK(BM_triangle_setup)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_small_triangles)->DenseRange(1, 3)->ArgName("side")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_large_triangles)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_build, embree, Accelerator::embree)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_build, bvh, Accelerator::bvh)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_build, embree, Accelerator::embree)->Arg(100'000)->Arg(1'000'000)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_build, bvh, Accelerator::bvh)->Arg(100'000)->Arg(1'000'000)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_primary_rays, embree, Accelerator::embree)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_primary_rays, bvh, Accelerator::bvh)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_shadow_rays, embree, Accelerator::embree)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
