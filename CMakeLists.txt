@@ -30,6 +30,7 @@ find_package(TinyGLTF CONFIG REQUIRED)
 find_package(assimp CONFIG REQUIRED)
 find_package(tinyexr CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(hwy CONFIG REQUIRED)  # Highway: the SIMD shading core, dispatched at run time
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # the PNG encoder's compressor
 # Optional: without it the ray back ends use the project's own BVH only (`--accel bvh`).
@@ -51,7 +52,7 @@ shadelab_module(image   PUBLIC_DEPS shadelab_core PRIVATE_DEPS PkgConfig::STB Pk
 shadelab_module(scene   PUBLIC_DEPS shadelab_core shadelab_image
                         PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader fmt::fmt
                                      TinyGLTF::TinyGLTF assimp::assimp)
-shadelab_module(shading PUBLIC_DEPS shadelab_core shadelab_scene shadelab_image PRIVATE_DEPS fmt::fmt)
+shadelab_module(shading PUBLIC_DEPS shadelab_core shadelab_scene shadelab_image PRIVATE_DEPS fmt::fmt hwy::hwy)
 shadelab_module(raster  PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
 shadelab_module(ray     PUBLIC_DEPS shadelab_core shadelab_scene shadelab_shading)
 if(SHADELAB_HAVE_EMBREE)

@@ -7,6 +7,7 @@ packages=(
   g++ cmake ninja-build pkg-config ccache
   libglm-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libtinyobjloader-dev libtinygltf-dev libassimp-dev libstb-dev libtinyexr-dev
+  libhwy-dev       # Highway: the SIMD shading core (run-time dispatch AVX-512/AVX2/SSE4/scalar)
   libdeflate-dev   # the PNG encoder's compressor (fast whole-buffer DEFLATE)
   libspng-dev      # tests only: a second PNG decoder that checks the encoder's files
   assimp-testmodels   # a corpus of real model files from many tools, for the loader tests

@@ -69,3 +69,8 @@ endif()
 
 # The README's user-shader example runs and writes its picture.
 add_test(NAME examples.lecture_shader COMMAND lecture_shader ${CMAKE_CURRENT_BINARY_DIR}/output/lecture_shader.png)
+
+# The SIMD shading core's test forces each instruction set Highway compiled in turn.
+if(TARGET shadelab_tests_shading)
+  target_link_libraries(shadelab_tests_shading PRIVATE hwy::hwy)
+endif()
