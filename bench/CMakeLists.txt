@@ -17,3 +17,8 @@ endif()
 add_executable(shadelab_ray_accel_bench ray_accel_bench.cpp)
 target_link_libraries(shadelab_ray_accel_bench PRIVATE shadelab)
 shadelab_warnings(shadelab_ray_accel_bench)
+
+# The shading core per point: the scalar shade_side() loop against the SIMD shade_batch().
+add_executable(shadelab_shading_bench shading_bench.cpp)
+target_link_libraries(shadelab_shading_bench PRIVATE shadelab benchmark::benchmark_main)
+shadelab_warnings(shadelab_shading_bench)
