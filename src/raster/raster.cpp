@@ -10,6 +10,7 @@
 #include "shadelab/raster/shadowed_shaders.hpp"
 #include "shadelab/raster/textured_shaders.hpp"
 #include "shadelab/shading/lighting.hpp"
+#include "shadelab/shading/shade_batch.hpp"
 #include "shadelab/shading/surface.hpp"
 
 namespace shadelab {
@@ -24,6 +25,26 @@ ObjectUniforms make_object_uniforms(const Mat4& view_projection, const Mat4& mod
   u.context = &context;
   u.material = &material;
   return u;
+}
+
+// shade() for a batch: the side by facing (the back side, normal flipped, only with two-sided lighting),
+// each interpolated normal renormalised as fragment() does.
+void PhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing) const {
+  const std::size_t n = batch.count;
+  auto& v = batch.varying;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 normal = safe_normalize(Vec3(v[3][k], v[4][k], v[5][k]));
+    v[3][k] = normal.x, v[4][k] = normal.y, v[5][k] = normal.z;
+  }
+  const bool back = !front_facing && u.context->two_sided;
+  ShadingContext context = *u.context;
+  context.two_sided = false;  // the side is chosen here, and the normal flipped below
+  if (back)
+    for (std::size_t k = 0; k < n; ++k) v[3][k] = -v[3][k], v[4][k] = -v[4][k], v[5][k] = -v[5][k];
+  const auto span = [n](std::vector<float>& a) { return std::span<float>(a.data(), n); };
+  const PointBatch points{span(v[0]), span(v[1]), span(v[2]), span(v[3]), span(v[4]), span(v[5]), {}};
+  shade_batch(context, points, colours_of(back ? u.material->back : u.material->front),
+              ColourBatch{span(batch.r), span(batch.g), span(batch.b)});
 }
 
 namespace {

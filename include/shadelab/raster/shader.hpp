@@ -30,8 +30,10 @@
 
 #include <array>
 #include <concepts>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <vector>
 
 #include "shadelab/core/math.hpp"
 
@@ -62,6 +64,23 @@ struct Varyings {
   void set(int at, Vec3 v) { (*this)[at] = v.x; (*this)[at + 1] = v.y; (*this)[at + 2] = v.z; }
   Vec2 vec2(int at) const { return Vec2((*this)[at], (*this)[at + 1]); }
   Vec3 vec3(int at) const { return Vec3((*this)[at], (*this)[at + 1], (*this)[at + 2]); }
+};
+
+// The fragments of one triangle inside one tile that passed the depth test, for a shader that shades
+// them together (a `fragment_batch(FragmentBatch<N>&, bool front_facing)` member): varying i of fragment k
+// is varying[i][k], as fragment() would get it; the shader writes fragment k's colour to r/g/b[k].
+template <int N>
+struct FragmentBatch {
+  std::array<std::vector<float>, static_cast<std::size_t>(N)> varying;
+  std::vector<float> r, g, b;
+  std::vector<std::size_t> pixel;  // index into the render target
+  std::size_t count = 0;
+
+  void reserve(std::size_t n) {
+    if (pixel.size() >= n) return;
+    for (auto& v : varying) v.resize(n);
+    r.resize(n), g.resize(n), b.resize(n), pixel.resize(n);
+  }
 };
 
 // What the per-primitive stage sees: one triangle before clipping, vertices in submission order.

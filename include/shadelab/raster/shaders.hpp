@@ -48,6 +48,9 @@ struct PhongShader {
   Vec3 fragment(const Varyings<6>& in, const FragmentContext& ctx) const {
     return shade(*u.context, SurfacePoint{in.vec3(0), safe_normalize(in.vec3(3)), ctx.front_facing}, *u.material);
   }
+  // The same for the visible fragments of one triangle in one tile at once: shade_batch() (SIMD), the
+  // colours of fragment() within float rounding (about 1e-6 relative).
+  void fragment_batch(FragmentBatch<6>& batch, bool front_facing) const;
 };
 
 // Gouraud shading: lit at the vertices, colours interpolated (perspective-correct). As OpenGL, each vertex

@@ -14,18 +14,31 @@
 
 namespace shadelab {
 
+// A shader that shades a triangle's visible fragments in one tile together (PhongShader, in SIMD).
+template <class S>
+concept BatchFragmentShader = ShaderTraits<S>::writes_colour && requires(const S& s, FragmentBatch<ShaderTraits<S>::varyings>& b) {
+  s.fragment_batch(b, true);
+};
+
 // The fragment stage at pixel (x, y) of a covered triangle: interpolate, then call the shader.
-template <RasterShader S>
-inline Vec3 fragment_stage(const S& shader, const TriangleSetup<S>& tri, int x, int y) {
+// Varying i at pixel (x, y): (v/w)(x, y) / (1/w)(x, y) for the smooth ones, the provoking vertex's for the flat.
+template <RasterShader S, class Store>
+inline void interpolate_varyings(const TriangleSetup<S>& tri, int x, int y, Store&& store) {
   using Traits = ShaderTraits<S>;
   const float fx = static_cast<float>(x), fy = static_cast<float>(y);
   const float w = 1.0f / (tri.inv_w.a * fx + tri.inv_w.b * fy + tri.inv_w.c);
-  Varyings<Traits::varyings> in;
   for (int i = 0; i < Traits::smooth; ++i) {
     const PlaneEquation& p = tri.varyings_over_w[static_cast<std::size_t>(i)];
-    in[i] = (p.a * fx + p.b * fy + p.c) * w;
+    store(i, (p.a * fx + p.b * fy + p.c) * w);
   }
-  for (int i = 0; i < Traits::flat; ++i) in[Traits::smooth + i] = tri.flat_varyings[static_cast<std::size_t>(i)];
+  for (int i = 0; i < Traits::flat; ++i) store(Traits::smooth + i, tri.flat_varyings[static_cast<std::size_t>(i)]);
+}
+
+template <RasterShader S>
+inline Vec3 fragment_stage(const S& shader, const TriangleSetup<S>& tri, int x, int y) {
+  using Traits = ShaderTraits<S>;
+  Varyings<Traits::varyings> in;
+  interpolate_varyings(tri, x, y, [&](int i, float v) { in[i] = v; });
   const FragmentContext context{tri.front_facing, x, y, tri.primitive_id};
   if constexpr (Traits::has_primitive_stage) return shader.fragment(in, context, tri.primitive);
   else return shader.fragment(in, context);
@@ -39,6 +52,28 @@ void rasterize_in_tile(const S& shader, const TriangleSetup<S>& tri, const Pixel
   const PixelRect r = intersect(tri.bounds, tile);
   if (r.empty()) return;
   const std::size_t stride = static_cast<std::size_t>(target.width());
+  if constexpr (BatchFragmentShader<S>) {
+    // Visibility first (coverage and depth), then the visible fragments shaded together, in SIMD.
+    thread_local FragmentBatch<ShaderTraits<S>::varyings> batch;
+    batch.reserve(static_cast<std::size_t>(r.max_x - r.min_x + 1) * static_cast<std::size_t>(r.max_y - r.min_y + 1));
+    batch.count = 0;
+    for_each_covered_centre(tri.edges, r, [&](int x, int y) {
+      const std::size_t i = static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x);
+      const float z = tri.z.a * static_cast<float>(x) + (tri.z.b * static_cast<float>(y) + tri.z.c);
+      if (depth_test) {
+        if (!(z < target.depth[i])) return false;
+        target.depth[i] = z;
+      }
+      const std::size_t k = batch.count++;
+      batch.pixel[k] = i;
+      interpolate_varyings(tri, x, y, [&](int v, float value) { batch.varying[static_cast<std::size_t>(v)][k] = value; });
+      return false;
+    });
+    if (batch.count == 0) return;
+    shader.fragment_batch(batch, tri.front_facing);
+    for (std::size_t k = 0; k < batch.count; ++k) target.colour.pixels[batch.pixel[k]] = Vec3(batch.r[k], batch.g[k], batch.b[k]);
+    return;
+  }
   for_each_covered_centre(tri.edges, r, [&](int x, int y) {
     const std::size_t i = static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(x);
     const float z = tri.z.a * static_cast<float>(x) + (tri.z.b * static_cast<float>(y) + tri.z.c);
