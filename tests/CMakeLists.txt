@@ -80,3 +80,8 @@ add_test(NAME design.ModuleBoundariesCatchACrossing
 set_tests_properties(design.ModuleBoundariesCatchACrossing PROPERTIES
   PASS_REGULAR_EXPRESSION "src/ray/crosses.cpp:2: module ray includes shadelab/raster/bin.hpp"
   FAIL_REGULAR_EXPRESSION "allowed.hpp")
+
+# The SIMD shading core's test forces each instruction set Highway compiled in turn.
+if(TARGET shadelab_tests_shading)
+  target_link_libraries(shadelab_tests_shading PRIVATE hwy::hwy)
+endif()
