@@ -1,6 +1,8 @@
 #include "shadelab/raster/raster.hpp"
 
+#include <array>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "shadelab/core/error.hpp"
@@ -45,6 +47,36 @@ void PhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing) con
   const PointBatch points{span(v[0]), span(v[1]), span(v[2]), span(v[3]), span(v[4]), span(v[5]), {}};
   shade_batch(context, points, colours_of(back ? u.material->back : u.material->front),
               ColourBatch{span(batch.r), span(batch.g), span(batch.b)});
+}
+
+// vertex() for a chunk: world positions and normals into arrays, then the front colours, and with
+// two-sided lighting the back colours (normals flipped, the back side), each through shade_batch().
+void GouraudShader::vertex_batch(std::span<const VertexInput> in, std::span<Varyings<6>> out,
+                                 std::span<Vec4> clip) const {
+  const std::size_t n = in.size();
+  std::array<std::vector<float>, 9> a;  // px py pz nx ny nz r g b
+  for (auto& v : a) v.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 world = Vec3(u.model * Vec4(in[k].position, 1.0f));
+    const Vec3 normal = safe_normalize(u.normal_matrix * in[k].normal);
+    a[0][k] = world.x, a[1][k] = world.y, a[2][k] = world.z;
+    a[3][k] = normal.x, a[4][k] = normal.y, a[5][k] = normal.z;
+    clip[k] = u.model_view_projection * Vec4(in[k].position, 1.0f);
+  }
+  ShadingContext context = *u.context;
+  context.two_sided = false;  // the side is chosen here
+  const PointBatch points{a[0], a[1], a[2], a[3], a[4], a[5], {}};
+  const ColourBatch colours{a[6], a[7], a[8]};
+  shade_batch(context, points, colours_of(u.material->front), colours);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 front(a[6][k], a[7][k], a[8][k]);
+    out[k].set(0, front);
+    out[k].set(3, front);  // without two-sided lighting a back face is lit exactly like a front face
+  }
+  if (!u.context->two_sided) return;
+  for (std::size_t k = 0; k < n; ++k) a[3][k] = -a[3][k], a[4][k] = -a[4][k], a[5][k] = -a[5][k];
+  shade_batch(context, points, colours_of(u.material->back), colours);
+  for (std::size_t k = 0; k < n; ++k) out[k].set(3, Vec3(a[6][k], a[7][k], a[8][k]));
 }
 
 namespace {

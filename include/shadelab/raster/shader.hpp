@@ -23,6 +23,11 @@
 // called; draw() only runs the depth test and writes depth (a shadow map pass), and the target may be a
 // RenderTarget::depth_only one, without a colour image.
 //
+// Optional batched vertex stage: a shader that defines
+// `void vertex_batch(std::span<const VertexInput> in, std::span<Varyings<N>> out, std::span<Vec4> clip) const`
+// gets the mesh's vertices a chunk at a time instead of one vertex() call each; it must write what vertex()
+// would write for each (out[k], clip[k] for in[k]), so that a shader can light many vertices in SIMD.
+//
 // Optional per-primitive stage: a shader that defines `P primitive(const PrimitiveInput<N>&) const` gets
 // it called once per triangle (with its three vertices' varyings, as the vertex stage wrote them, and its
 // facing), and its fragment takes the result as a third argument: `fragment(in, ctx, const P&)`.
@@ -32,6 +37,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -117,6 +123,10 @@ constexpr bool writes_colour_of() {
 
 template <class S>
 concept HasPrimitiveStage = requires(const S& s, const PrimitiveInput<S::varying_count>& p) { s.primitive(p); };
+
+template <class S>
+concept HasVertexBatch = requires(const S& s, std::span<const VertexInput> in, std::span<Varyings<S::varying_count>> out,
+                                  std::span<Vec4> clip) { s.vertex_batch(in, out, clip); };
 
 template <class S>
 struct PrimitiveDataOf { struct None {}; using type = None; };

@@ -8,6 +8,8 @@
 // matrix N = (M₃ₓ₃⁻¹)ᵀ.
 #pragma once
 
+#include <span>
+
 #include "shadelab/core/transform.hpp"
 #include "shadelab/raster/shader.hpp"
 #include "shadelab/scene/material.hpp"
@@ -72,6 +74,9 @@ struct GouraudShader {
   Vec3 fragment(const Varyings<6>& in, const FragmentContext& ctx) const {
     return ctx.front_facing ? in.vec3(0) : in.vec3(3);
   }
+  // vertex() for many vertices at once: both colours through shade_batch() (SIMD), vertex()'s within float
+  // rounding (about 1e-6 relative).
+  void vertex_batch(std::span<const VertexInput> in, std::span<Varyings<6>> out, std::span<Vec4> clip) const;
 };
 
 // Flat shading (lambert, phong, blinn-phong): lit once per triangle, at its centroid, with its geometric
@@ -106,11 +111,15 @@ struct GlFlatShader {
   GouraudShader per_vertex;  // the same vertex lighting as Gouraud
 
   Vec4 vertex(const VertexInput& in, Varyings<6>& out) const { return per_vertex.vertex(in, out); }
+  void vertex_batch(std::span<const VertexInput> in, std::span<Varyings<6>> out, std::span<Vec4> clip) const {
+    per_vertex.vertex_batch(in, out, clip);
+  }
   Vec3 fragment(const Varyings<6>& in, const FragmentContext& ctx) const { return per_vertex.fragment(in, ctx); }
 };
 
 static_assert(RasterShader<PhongShader> && RasterShader<GouraudShader> && RasterShader<FlatShader> &&
               RasterShader<GlFlatShader>);
+static_assert(HasVertexBatch<GouraudShader> && HasVertexBatch<GlFlatShader>);
 static_assert(ShaderTraits<FlatShader>::has_primitive_stage && !ShaderTraits<PhongShader>::has_primitive_stage);
 
 }  // namespace shadelab

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "shadelab/core/parallel.hpp"
@@ -41,19 +42,28 @@ ShadedVertices<S> vertex_stage(const S& shader, const MeshView& mesh, int thread
   out.clip_positions.resize(n);
   out.varyings.resize(n);
   out.outcodes.resize(n);
+  const auto input = [&mesh](std::size_t v) {
+    VertexInput in;
+    in.position = mesh.positions[v];
+    if (!mesh.normals.empty()) in.normal = mesh.normals[v];
+    if (!mesh.uvs.empty()) in.uv = mesh.uvs[v];
+    if (!mesh.colors.empty()) in.colour = mesh.colors[v];
+    if (!mesh.tangents.empty()) in.tangent = mesh.tangents[v];
+    in.index = static_cast<std::uint32_t>(v);
+    return in;
+  };
   parallel_for(chunk_count(n, kVertexChunk), threads, [&](std::size_t c) {
-    const std::size_t end = std::min(n, (c + 1) * kVertexChunk);
-    for (std::size_t v = c * kVertexChunk; v < end; ++v) {
-      VertexInput in;
-      in.position = mesh.positions[v];
-      if (!mesh.normals.empty()) in.normal = mesh.normals[v];
-      if (!mesh.uvs.empty()) in.uv = mesh.uvs[v];
-      if (!mesh.colors.empty()) in.colour = mesh.colors[v];
-      if (!mesh.tangents.empty()) in.tangent = mesh.tangents[v];
-      in.index = static_cast<std::uint32_t>(v);
-      out.clip_positions[v] = shader.vertex(in, out.varyings[v]);
-      out.outcodes[v] = outcode(out.clip_positions[v]);
+    const std::size_t begin = c * kVertexChunk, end = std::min(n, (c + 1) * kVertexChunk);
+    if constexpr (HasVertexBatch<S>) {  // the whole chunk in one call (shader.hpp)
+      std::vector<VertexInput> inputs(end - begin);
+      for (std::size_t v = begin; v < end; ++v) inputs[v - begin] = input(v);
+      shader.vertex_batch(std::span<const VertexInput>(inputs),
+                          std::span<Varyings<S::varying_count>>(out.varyings.data() + begin, end - begin),
+                          std::span<Vec4>(out.clip_positions.data() + begin, end - begin));
+    } else {
+      for (std::size_t v = begin; v < end; ++v) out.clip_positions[v] = shader.vertex(input(v), out.varyings[v]);
     }
+    for (std::size_t v = begin; v < end; ++v) out.outcodes[v] = outcode(out.clip_positions[v]);
   });
   return out;
 }
