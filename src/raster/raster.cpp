@@ -49,6 +49,40 @@ void PhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing) con
               ColourBatch{span(batch.r), span(batch.g), span(batch.b)});
 }
 
+// fragment() for a batch: the normals renormalised and oriented by side as PhongShader::fragment_batch()
+// does, each pixel's light visibilities (lights × N, light-major; 1 for the lights past the shadowed ones),
+// then one shade_batch() — without visibilities where no pixel of the batch is shadowed.
+void ShadowedPhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing, const Face& face) const {
+  const std::size_t n = batch.count;
+  auto& v = batch.varying;
+  const bool back = !front_facing && phong.u.context->two_sided;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 normal = safe_normalize(Vec3(v[3][k], v[4][k], v[5][k]));
+    const Vec3 lit = back ? -normal : normal;
+    v[3][k] = lit.x, v[4][k] = lit.y, v[5][k] = lit.z;
+  }
+  const std::size_t lights = phong.u.context->lights.size();
+  thread_local std::vector<float> visibility;
+  visibility.assign(lights * n, 1.0f);
+  bool any_shadowed = false;
+  LightVisibility at;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 lit_normal(v[3][k], v[4][k], v[5][k]);
+    if (!at.compute(*phong.u.context, *maps, Vec3(v[0][k], v[1][k], v[2][k]), face.geometric_normal, &lit_normal,
+                    &face.smooth))
+      continue;
+    any_shadowed = true;
+    for (std::size_t i = 0; i < at.count && i < lights; ++i) visibility[i * n + k] = at.value[i];
+  }
+  ShadingContext context = *phong.u.context;
+  context.two_sided = false;  // the side is chosen here, and the normal flipped above
+  const auto span = [n](std::vector<float>& a) { return std::span<float>(a.data(), n); };
+  const PointBatch points{span(v[0]), span(v[1]), span(v[2]), span(v[3]), span(v[4]), span(v[5]), {}};
+  shade_batch(context, points, colours_of(back ? phong.u.material->back : phong.u.material->front),
+              ColourBatch{span(batch.r), span(batch.g), span(batch.b)},
+              any_shadowed ? std::span<const float>(visibility) : std::span<const float>());
+}
+
 // vertex() for a chunk: world positions and normals into arrays, then the front colours, and with
 // two-sided lighting the back colours (normals flipped, the back side), each through shade_batch().
 void GouraudShader::vertex_batch(std::span<const VertexInput> in, std::span<Varyings<6>> out,

@@ -61,6 +61,10 @@ struct ShadowedPhongShader {
       return shade(context, point, *phong.u.material);
     return shade(context, point, *phong.u.material, visibility.visible());
   }
+  // The same for the visible fragments of one triangle in one tile at once: each pixel's visibilities as
+  // fragment() computes them, then shade_batch() (SIMD) with them; fragment()'s colours within float
+  // rounding (about 1e-6 relative).
+  void fragment_batch(FragmentBatch<6>& batch, bool front_facing, const Face& face) const;
 };
 
 // Gouraud shading with shadows. Varyings: front colour, back colour, world position (smooth), and the

@@ -14,11 +14,18 @@
 
 namespace shadelab {
 
-// A shader that shades a triangle's visible fragments in one tile together (PhongShader, in SIMD).
+// A shader that shades a triangle's visible fragments in one tile together (PhongShader, in SIMD): a
+// `fragment_batch(batch, front_facing)` member, or with a per-primitive stage
+// `fragment_batch(batch, front_facing, const P& primitive)` (ShadowedPhongShader).
 template <class S>
-concept BatchFragmentShader = ShaderTraits<S>::writes_colour && requires(const S& s, FragmentBatch<ShaderTraits<S>::varyings>& b) {
-  s.fragment_batch(b, true);
-};
+concept BatchFragmentShader =
+    ShaderTraits<S>::writes_colour &&
+    ((!ShaderTraits<S>::has_primitive_stage &&
+      requires(const S& s, FragmentBatch<ShaderTraits<S>::varyings>& b) { s.fragment_batch(b, true); }) ||
+     (ShaderTraits<S>::has_primitive_stage &&
+      requires(const S& s, FragmentBatch<ShaderTraits<S>::varyings>& b, const typename ShaderTraits<S>::PrimitiveData& p) {
+        s.fragment_batch(b, true, p);
+      }));
 
 // The fragment stage at pixel (x, y) of a covered triangle: interpolate, then call the shader.
 // Varying i at pixel (x, y): (v/w)(x, y) / (1/w)(x, y) for the smooth ones, the provoking vertex's for the flat.
@@ -70,7 +77,8 @@ void rasterize_in_tile(const S& shader, const TriangleSetup<S>& tri, const Pixel
       return false;
     });
     if (batch.count == 0) return;
-    shader.fragment_batch(batch, tri.front_facing);
+    if constexpr (ShaderTraits<S>::has_primitive_stage) shader.fragment_batch(batch, tri.front_facing, tri.primitive);
+    else shader.fragment_batch(batch, tri.front_facing);
     for (std::size_t k = 0; k < batch.count; ++k) target.colour.pixels[batch.pixel[k]] = Vec3(batch.r[k], batch.g[k], batch.b[k]);
     return;
   }
