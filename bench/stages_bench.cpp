@@ -60,6 +60,14 @@ struct TorusRaster {
         mesh(view_of(scene.meshes[0])) {}
 };
 
+// Gouraud as it was before vertex_batch(): vertex() once per vertex (shade() twice per vertex, scalar).
+struct GouraudOneVertexAtATime {
+  static constexpr int varying_count = 6;
+  GouraudShader gouraud;
+  Vec4 vertex(const VertexInput& in, Varyings<6>& out) const { return gouraud.vertex(in, out); }
+  Vec3 fragment(const Varyings<6>& in, const FragmentContext& ctx) const { return gouraud.fragment(in, ctx); }
+};
+
 template <class S>
 void BM_vertex_stage(benchmark::State& state) {
   const TorusRaster torus(state.range(0));
@@ -231,6 +239,7 @@ void BM_shadow_rays(benchmark::State& state, Accelerator a) {
 }  // namespace
 
 BENCHMARK(BM_vertex_stage<GouraudShader>)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vertex_stage<GouraudOneVertexAtATime>)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_vertex_stage<PhongShader>)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_triangle_setup)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_small_triangles)->DenseRange(1, 3)->ArgName("side")->Unit(benchmark::kMillisecond);
