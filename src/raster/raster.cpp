@@ -88,29 +88,33 @@ void ShadowedPhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_fac
 void GouraudShader::vertex_batch(std::span<const VertexInput> in, std::span<Varyings<6>> out,
                                  std::span<Vec4> clip) const {
   const std::size_t n = in.size();
-  std::array<std::vector<float>, 9> a;  // px py pz nx ny nz r g b
-  for (auto& v : a) v.resize(n);
+  thread_local std::array<std::vector<float>, 9> scratch;  // px py pz nx ny nz r g b, reused
+  for (auto& v : scratch) v.resize(n);
+  const auto a = [](std::vector<float>& v, std::size_t count) { return std::span<float>(v.data(), count); };
+  const std::array<std::span<float>, 9> arrays{a(scratch[0], n), a(scratch[1], n), a(scratch[2], n), a(scratch[3], n),
+                                               a(scratch[4], n), a(scratch[5], n), a(scratch[6], n), a(scratch[7], n),
+                                               a(scratch[8], n)};
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3 world = Vec3(u.model * Vec4(in[k].position, 1.0f));
     const Vec3 normal = safe_normalize(u.normal_matrix * in[k].normal);
-    a[0][k] = world.x, a[1][k] = world.y, a[2][k] = world.z;
-    a[3][k] = normal.x, a[4][k] = normal.y, a[5][k] = normal.z;
+    arrays[0][k] = world.x, arrays[1][k] = world.y, arrays[2][k] = world.z;
+    arrays[3][k] = normal.x, arrays[4][k] = normal.y, arrays[5][k] = normal.z;
     clip[k] = u.model_view_projection * Vec4(in[k].position, 1.0f);
   }
   ShadingContext context = *u.context;
   context.two_sided = false;  // the side is chosen here
-  const PointBatch points{a[0], a[1], a[2], a[3], a[4], a[5], {}};
-  const ColourBatch colours{a[6], a[7], a[8]};
+  const PointBatch points{arrays[0], arrays[1], arrays[2], arrays[3], arrays[4], arrays[5], {}};
+  const ColourBatch colours{arrays[6], arrays[7], arrays[8]};
   shade_batch(context, points, colours_of(u.material->front), colours);
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec3 front(a[6][k], a[7][k], a[8][k]);
+    const Vec3 front(arrays[6][k], arrays[7][k], arrays[8][k]);
     out[k].set(0, front);
     out[k].set(3, front);  // without two-sided lighting a back face is lit exactly like a front face
   }
   if (!u.context->two_sided) return;
-  for (std::size_t k = 0; k < n; ++k) a[3][k] = -a[3][k], a[4][k] = -a[4][k], a[5][k] = -a[5][k];
+  for (std::size_t k = 0; k < n; ++k) arrays[3][k] = -arrays[3][k], arrays[4][k] = -arrays[4][k], arrays[5][k] = -arrays[5][k];
   shade_batch(context, points, colours_of(u.material->back), colours);
-  for (std::size_t k = 0; k < n; ++k) out[k].set(3, Vec3(a[6][k], a[7][k], a[8][k]));
+  for (std::size_t k = 0; k < n; ++k) out[k].set(3, Vec3(arrays[6][k], arrays[7][k], arrays[8][k]));
 }
 
 namespace {

@@ -55,7 +55,8 @@ ShadedVertices<S> vertex_stage(const S& shader, const MeshView& mesh, int thread
   parallel_for(chunk_count(n, kVertexChunk), threads, [&](std::size_t c) {
     const std::size_t begin = c * kVertexChunk, end = std::min(n, (c + 1) * kVertexChunk);
     if constexpr (HasVertexBatch<S>) {  // the whole chunk in one call (shader.hpp)
-      std::vector<VertexInput> inputs(end - begin);
+      thread_local std::vector<VertexInput> inputs;  // reused: no allocation per chunk
+      inputs.resize(end - begin);
       for (std::size_t v = begin; v < end; ++v) inputs[v - begin] = input(v);
       shader.vertex_batch(std::span<const VertexInput>(inputs),
                           std::span<Varyings<S::varying_count>>(out.varyings.data() + begin, end - begin),
