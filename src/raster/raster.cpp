@@ -49,6 +49,10 @@ void PhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing) con
               ColourBatch{span(batch.r), span(batch.g), span(batch.b)});
 }
 
+// The tile loop (tile.hpp) takes the batched fragment stage of both Phong shaders, and the vertex stage
+// (vertex.hpp) Gouraud's batched vertex stage.
+static_assert(BatchFragmentShader<PhongShader> && BatchFragmentShader<ShadowedPhongShader>);
+
 // fragment() for a batch: the normals renormalised and oriented by side as PhongShader::fragment_batch()
 // does, each pixel's light visibilities (lights × N, light-major; 1 for the lights past the shadowed ones),
 // then one shade_batch() — without visibilities where no pixel of the batch is shadowed.
