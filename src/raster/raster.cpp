@@ -1,6 +1,8 @@
 #include "shadelab/raster/raster.hpp"
 
+#include <array>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "shadelab/core/error.hpp"
@@ -45,6 +47,78 @@ void PhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing) con
   const PointBatch points{span(v[0]), span(v[1]), span(v[2]), span(v[3]), span(v[4]), span(v[5]), {}};
   shade_batch(context, points, colours_of(back ? u.material->back : u.material->front),
               ColourBatch{span(batch.r), span(batch.g), span(batch.b)});
+}
+
+// The tile loop (tile.hpp) takes the batched fragment stage of both Phong shaders, and the vertex stage
+// (vertex.hpp) Gouraud's batched vertex stage.
+static_assert(BatchFragmentShader<PhongShader> && BatchFragmentShader<ShadowedPhongShader>);
+
+// fragment() for a batch: the normals renormalised and oriented by side as PhongShader::fragment_batch()
+// does, each pixel's light visibilities (lights × N, light-major; 1 for the lights past the shadowed ones),
+// then one shade_batch() — without visibilities where no pixel of the batch is shadowed.
+void ShadowedPhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing, const Face& face) const {
+  const std::size_t n = batch.count;
+  auto& v = batch.varying;
+  const bool back = !front_facing && phong.u.context->two_sided;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 normal = safe_normalize(Vec3(v[3][k], v[4][k], v[5][k]));
+    const Vec3 lit = back ? -normal : normal;
+    v[3][k] = lit.x, v[4][k] = lit.y, v[5][k] = lit.z;
+  }
+  const std::size_t lights = phong.u.context->lights.size();
+  thread_local std::vector<float> visibility;
+  visibility.assign(lights * n, 1.0f);
+  bool any_shadowed = false;
+  LightVisibility at;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 lit_normal(v[3][k], v[4][k], v[5][k]);
+    if (!at.compute(*phong.u.context, *maps, Vec3(v[0][k], v[1][k], v[2][k]), face.geometric_normal, &lit_normal,
+                    &face.smooth))
+      continue;
+    any_shadowed = true;
+    for (std::size_t i = 0; i < at.count && i < lights; ++i) visibility[i * n + k] = at.value[i];
+  }
+  ShadingContext context = *phong.u.context;
+  context.two_sided = false;  // the side is chosen here, and the normal flipped above
+  const auto span = [n](std::vector<float>& a) { return std::span<float>(a.data(), n); };
+  const PointBatch points{span(v[0]), span(v[1]), span(v[2]), span(v[3]), span(v[4]), span(v[5]), {}};
+  shade_batch(context, points, colours_of(back ? phong.u.material->back : phong.u.material->front),
+              ColourBatch{span(batch.r), span(batch.g), span(batch.b)},
+              any_shadowed ? std::span<const float>(visibility) : std::span<const float>());
+}
+
+// vertex() for a chunk: world positions and normals into arrays, then the front colours, and with
+// two-sided lighting the back colours (normals flipped, the back side), each through shade_batch().
+void GouraudShader::vertex_batch(std::span<const VertexInput> in, std::span<Varyings<6>> out,
+                                 std::span<Vec4> clip) const {
+  const std::size_t n = in.size();
+  thread_local std::array<std::vector<float>, 9> scratch;  // px py pz nx ny nz r g b, reused
+  for (auto& v : scratch) v.resize(n);
+  const auto a = [](std::vector<float>& v, std::size_t count) { return std::span<float>(v.data(), count); };
+  const std::array<std::span<float>, 9> arrays{a(scratch[0], n), a(scratch[1], n), a(scratch[2], n), a(scratch[3], n),
+                                               a(scratch[4], n), a(scratch[5], n), a(scratch[6], n), a(scratch[7], n),
+                                               a(scratch[8], n)};
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 world = Vec3(u.model * Vec4(in[k].position, 1.0f));
+    const Vec3 normal = safe_normalize(u.normal_matrix * in[k].normal);
+    arrays[0][k] = world.x, arrays[1][k] = world.y, arrays[2][k] = world.z;
+    arrays[3][k] = normal.x, arrays[4][k] = normal.y, arrays[5][k] = normal.z;
+    clip[k] = u.model_view_projection * Vec4(in[k].position, 1.0f);
+  }
+  ShadingContext context = *u.context;
+  context.two_sided = false;  // the side is chosen here
+  const PointBatch points{arrays[0], arrays[1], arrays[2], arrays[3], arrays[4], arrays[5], {}};
+  const ColourBatch colours{arrays[6], arrays[7], arrays[8]};
+  shade_batch(context, points, colours_of(u.material->front), colours);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 front(arrays[6][k], arrays[7][k], arrays[8][k]);
+    out[k].set(0, front);
+    out[k].set(3, front);  // without two-sided lighting a back face is lit exactly like a front face
+  }
+  if (!u.context->two_sided) return;
+  for (std::size_t k = 0; k < n; ++k) arrays[3][k] = -arrays[3][k], arrays[4][k] = -arrays[4][k], arrays[5][k] = -arrays[5][k];
+  shade_batch(context, points, colours_of(u.material->back), colours);
+  for (std::size_t k = 0; k < n; ++k) out[k].set(3, Vec3(arrays[6][k], arrays[7][k], arrays[8][k]));
 }
 
 namespace {
