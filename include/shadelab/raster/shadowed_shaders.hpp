@@ -11,7 +11,8 @@
 //            light into shadows smaller than a triangle);
 //   flat     the triangle's colour (centroid, face normal; gl: provoking vertex) lit again likewise.
 // So lighting stays where each model puts it and only the shadow edge is per pixel, and the two back ends
-// agree: a hard-shadowed pixel gets bit for bit the colour the ray back end's shadow ray gives it.
+// agree: a hard-shadowed pixel gets the colour the ray back end's shadow ray gives it — bit for bit under
+// Gouraud and flat shading, within float rounding (~1e-6, the SIMD batch's) under Phong.
 // Where vertex normals light the pixel (Phong, Gouraud, gl flat), the test starts on their smooth
 // surface (a ShadowTriangle, shadow_map.hpp), as the ray back end's shadow rays do.
 #pragma once
