@@ -68,7 +68,9 @@ TEST(ShadowedPhongFragmentBatch, EqualsFragmentInAndOutOfShadow) {
           EXPECT_NEAR(actual[c], expected[c], 1e-5f * std::abs(expected[c]) + 1e-9f)
               << "two-sided " << two_sided << " front " << front << " fragment " << k;
       }
-      if (front) EXPECT_GT(shadowed, 3) << "two-sided " << two_sided;  // the test sees the shadow
+      if (front) {
+        EXPECT_GT(shadowed, 3) << "two-sided " << two_sided;  // the test sees the shadow
+      }
     }
   }
 }
