@@ -14,6 +14,7 @@
 
 #include "shadelab/core/parallel.hpp"
 #include "shadelab/ray/ray_caster.hpp"
+#include "shadelab/ray/visibility.hpp"
 #include "shadelab/ray/world.hpp"
 #include "shadelab/shading/shadow_terminator.hpp"
 #include "shadelab/shading/surface.hpp"
@@ -164,18 +165,101 @@ struct PathTracer {
     return side.normal;
   }
 
-  bool visible(Vec3 from, Vec3 to, Vec3 ng_from, Vec3 ng_to, float mag_from, float mag_to,
-               std::uint64_t& rays) const {
-    const Vec3 o = offset_ray_origin(from, ng_from, to - from, mag_from);
-    const Vec3 e = offset_ray_origin(to, ng_to, from - to, mag_to);
-    const Vec3 d = e - o;
-    const float distance = glm::length(d);
-    if (!(distance > 0.0f)) return true;
-    ++rays;
-    return !world.accelerator.occluded(Ray{o, d / distance, 0.0f, distance});
+  // A path vertex as direct lighting reads it: the point, both normals on the side the path came from,
+  // ωo and its mirror direction r about ns, the side's BRDF, the hit's magnitude (for ray offsets), where
+  // its shadow rays start, and whether the path bounced before (the lecture BRDF's viewer).
+  struct PathVertex {
+    Vec3 p, ng, ns, wo, r;
+    const Brdf& brdf;
+    float magnitude;
+    ShadowOrigin origin;
+    bool after_bounce;
+  };
+
+  // Shadow rays start on the smooth surface of the vertex normals (flat shading: on the facet), so a
+  // low-poly model keeps a smooth terminator (shading/shadow_terminator.hpp).
+  ShadowOrigin shadow_origin(std::size_t t, Vec3 b, Vec3 p, Vec3 ng) const {
+    return settings.shading == ShadingModel::flat ? flat_shadow_origin(p, ng) : smooth_shadow_origin(world, t, b, ng);
   }
 
-  // L(ray) by one path: β the throughput, emission added with MIS weights against emitter NEE.
+  // Next-event estimation at one vertex (pbrt's SampleLd): L += β·Ld, from the point-like lights (the
+  // physical BRDF or the lecture BRDF) and from one sampled point on an emissive triangle. Each term is
+  // added to `radiance` as it is found, so the sum's order (and a fixed seed's bytes) is the bounce loop's.
+  void add_direct_light(const PathVertex& v, Vec3 beta, Vec3& radiance, Rng& rng, std::uint64_t& rays) const {
+    if (settings.path_brdf == PathBrdf::lecture)
+      radiance += beta * lecture_point_lights(v, rays);
+    else
+      add_point_lights(v, beta, radiance, rays);
+    if (!emitters.empty()) add_emitter_sample(v, beta, radiance, rng, rays);
+  }
+
+  // Point-like lights: L += β·f·E·cosθ where unoccluded, with the irradiance at normal incidence
+  // E = π·d_l·att·spot (ShadingLight's colours are OpenGL units, E/π).
+  void add_point_lights(const PathVertex& v, Vec3 beta, Vec3& radiance, std::uint64_t& rays) const {
+    for (const ShadingLight& light : lights) {
+      const LightIncidence in = light_incidence(light, v.p);
+      if (in.scale == 0.0f) continue;
+      const float cos_theta = glm::dot(v.ns, in.to_light);
+      if (cos_theta <= 0.0f) continue;
+      ++rays;
+      if (!unoccluded(world, v.origin, v.magnitude, light)) continue;
+      radiance += beta * evaluate_brdf(v.brdf, v.r, in.to_light) * light.diffuse * (kPi * in.scale * cos_theta);
+    }
+  }
+
+  // The lecture BRDF's point-like lights: Σ v_l·att·spot·(ρd·max(N·L,0)·d_l + ρs·S·s_l), the local model's
+  // own terms with the shadow rays' visibilities v_l — shade_side(), exactly the ray caster's sum.
+  Vec3 lecture_point_lights(const PathVertex& v, std::uint64_t& rays) const {
+    std::array<float, kMaxLectureLights> visibility;
+    visibility.fill(1.0f);
+    const std::size_t count = std::min(lights.size(), visibility.size());
+    for (std::size_t i = 0; i < count; ++i) {
+      const LightIncidence in = light_incidence(lights[i], v.p);
+      if (in.scale == 0.0f || glm::dot(v.ns, in.to_light) <= 0.0f) continue;
+      ++rays;
+      if (!unoccluded(world, v.origin, v.magnitude, lights[i])) visibility[i] = 0.0f;
+    }
+    ShadingContext seen = lecture;
+    seen.lights = std::span<const ShadingLight>(lecture_lights.data(), count);
+    if (v.after_bounce) {  // after a bounce the viewer is where the path came from, along ωo
+      seen.eye = v.p + v.wo;
+      seen.orthographic = false;
+      seen.local_viewer = true;
+    }
+    return shade_side(seen, v.p, v.ns, v.brdf.local, std::span<const float>(visibility.data(), count));
+  }
+
+  // Emissive triangles: one point q on one emitter (chosen ∝ area × luminance), its area pdf turned into
+  // solid angle, p_light = P(e)/A·|q − p|²/|cos θ_l|, and L += β·f·Le·cosθ·w/p_light with the power
+  // heuristic w against the BRDF sample that could have found the same direction.
+  void add_emitter_sample(const PathVertex& v, Vec3 beta, Vec3& radiance, Rng& rng, std::uint64_t& rays) const {
+    const float u = rng.next_float();
+    const std::size_t i = static_cast<std::size_t>(
+        std::upper_bound(emitter_cdf.begin(), emitter_cdf.end(), u) - emitter_cdf.begin());
+    const std::uint32_t e = emitters[std::min(i, emitters.size() - 1)];
+    const Vec3 b = sample_triangle(rng.next_float(), rng.next_float());
+    const Vec3 q = world.position_at(e, b);
+    const Vec3 d = q - v.p;
+    const float dist2 = glm::dot(d, d);
+    if (!(dist2 > 0.0f)) return;
+    const Vec3 wi = d / std::sqrt(dist2);
+    const Vec3 ng_light = world.geometric_normals[e];
+    const float cos_light = std::abs(glm::dot(ng_light, wi));
+    const float cos_theta = glm::dot(v.ns, wi);
+    const Vec3 le = side_of(e, wi).emission;
+    if (!(cos_theta > 0.0f) || behind_surface(v.ng, v.origin.smooth_normal, wi) || !(cos_light > 0.0f) ||
+        le == Vec3(0.0f))
+      return;
+    const float light_pdf = emitter_area_pdf[e] * dist2 / cos_light;
+    ++rays;
+    if (!unoccluded(world, v.origin, v.magnitude, q, ng_light, hit_magnitude(world, e, q))) return;
+    // Below the facet's plane a BRDF sample is absorbed: there emitter sampling is the only strategy.
+    const float weight = glm::dot(v.ng, wi) > 0.0f ? power_heuristic(light_pdf, brdf_pdf(v.brdf, v.ns, v.r, wi)) : 1.0f;
+    radiance += beta * evaluate_brdf(v.brdf, v.r, wi) * le * (cos_theta * weight / light_pdf);
+  }
+
+  // L(ray) by one path, the bounce loop: β the throughput, emission added with MIS weights against
+  // emitter NEE, direct light at every vertex (add_direct_light), the BRDF sampled for the next ray.
   Vec3 radiance(Ray ray, Rng& rng, std::uint64_t& rays) const {
     Vec3 radiance(0.0f), beta(1.0f);
     float previous_pdf = 0.0f;  // the BRDF pdf of the direction that brought us here
@@ -219,71 +303,8 @@ struct PathTracer {
 
       const Vec3 r = 2.0f * glm::dot(ns, wo) * ns - wo;  // mirror direction of ωo
       const float magnitude = hit_magnitude(world, t, p);
-      // Shadow rays start on the smooth surface of the vertex normals (flat shading: on the facet), so a
-      // low-poly model keeps a smooth terminator (shading/shadow_terminator.hpp).
-      const ShadowOrigin origin = settings.shading == ShadingModel::flat
-                                      ? flat_shadow_origin(p, ng)
-                                      : smooth_shadow_origin(world, t, hit.barycentric, ng);
-
-      // Next-event estimation, point-like lights: L += β·f·E·cosθ where unoccluded, with the irradiance
-      // at normal incidence E = π·d_l·att·spot (ShadingLight's colours are OpenGL units, E/π). With the
-      // lecture BRDF: L += β·Σ v_l·att·spot·(ρd·max(N·L,0)·d_l + ρs·S·s_l), the local model's own terms.
-      if (settings.path_brdf == PathBrdf::lecture) {
-        std::array<float, kMaxLectureLights> visibility;
-        visibility.fill(1.0f);
-        const std::size_t count = std::min(lights.size(), visibility.size());
-        for (std::size_t i = 0; i < count; ++i) {
-          const LightIncidence in = light_incidence(lights[i], p);
-          if (in.scale == 0.0f || glm::dot(ns, in.to_light) <= 0.0f) continue;
-          ++rays;
-          if (!light_visible(world, origin, magnitude, lights[i])) visibility[i] = 0.0f;
-        }
-        ShadingContext seen = lecture;
-        seen.lights = std::span<const ShadingLight>(lecture_lights.data(), count);
-        if (depth > 0) {  // after a bounce the viewer is where the path came from, along ωo
-          seen.eye = p + wo;
-          seen.orthographic = false;
-          seen.local_viewer = true;
-        }
-        radiance += beta * shade_side(seen, p, ns, brdf.local, std::span<const float>(visibility.data(), count));
-      }
-      for (const ShadingLight& light : lights) {
-        if (settings.path_brdf == PathBrdf::lecture) break;
-        const LightIncidence in = light_incidence(light, p);
-        if (in.scale == 0.0f) continue;
-        const float cos_theta = glm::dot(ns, in.to_light);
-        if (cos_theta <= 0.0f) continue;
-        ++rays;
-        if (!light_visible(world, origin, magnitude, light)) continue;
-        radiance += beta * evaluate_brdf(brdf, r, in.to_light) * light.diffuse * (kPi * in.scale * cos_theta);
-      }
-
-      // Next-event estimation, emissive triangles: one point on one emitter, pdf converted to solid angle.
-      if (!emitters.empty()) {
-        const float u = rng.next_float();
-        const std::size_t i = static_cast<std::size_t>(
-            std::upper_bound(emitter_cdf.begin(), emitter_cdf.end(), u) - emitter_cdf.begin());
-        const std::uint32_t e = emitters[std::min(i, emitters.size() - 1)];
-        const Vec3 b = sample_triangle(rng.next_float(), rng.next_float());
-        const Vec3 q = world.position_at(e, b);
-        const Vec3 d = q - p;
-        const float dist2 = glm::dot(d, d);
-        if (dist2 > 0.0f) {
-          const Vec3 wi = d / std::sqrt(dist2);
-          const Vec3 ng_light = world.geometric_normals[e];
-          const float cos_light = std::abs(glm::dot(ng_light, wi));
-          const float cos_theta = glm::dot(ns, wi);
-          const Vec3 le = side_of(e, wi).emission;
-          if (cos_theta > 0.0f && !behind_surface(ng, origin.smooth_normal, wi) && cos_light > 0.0f && le != Vec3(0.0f)) {
-            const float light_pdf = emitter_area_pdf[e] * dist2 / cos_light;
-            if (visible(origin.point, q, ng, ng_light, magnitude, hit_magnitude(world, e, q), rays)) {
-              // Below the facet's plane a BRDF sample is absorbed: there emitter sampling is the only strategy.
-              const float weight = glm::dot(ng, wi) > 0.0f ? power_heuristic(light_pdf, brdf_pdf(brdf, ns, r, wi)) : 1.0f;
-              radiance += beta * evaluate_brdf(brdf, r, wi) * le * (cos_theta * weight / light_pdf);
-            }
-          }
-        }
-      }
+      const PathVertex vertex{p, ng, ns, wo, r, brdf, magnitude, shadow_origin(t, hit.barycentric, p, ng), depth > 0};
+      add_direct_light(vertex, beta, radiance, rng, rays);
 
       // Continue the path by sampling the BRDF mixture.
       const float choose = rng.next_float();

@@ -10,6 +10,7 @@
 #include <span>
 
 #include "shadelab/image/image.hpp"
+#include "shadelab/ray/visibility.hpp"
 #include "shadelab/ray/world.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "shadelab/shading/lighting.hpp"
@@ -21,7 +22,7 @@ namespace shadelab {
 // (x + 0.5, y + 0.5) of every pixel, clipped to the camera's near and far planes like the rasterizer.
 // With settings.shadows, each light's diffuse and specular terms count only where a shadow ray
 // reaches it from the pixel's hit point — moved onto the vertex normals' smooth surface wherever vertex
-// normals light it (ShadowOrigin below); its ambient term a_l never is shadowed. Visibility is a
+// normals light it (ShadowOrigin, ray/visibility.hpp); its ambient term a_l never is shadowed. Visibility is a
 // property of the pixel's point even where lighting is not: with flat and Gouraud shading a pixel that
 // some light does not reach takes the centroid's (or the vertices', interpolated) colour lit by the
 // lights it does reach. Bit-identical for any settings.threads.
@@ -56,34 +57,6 @@ CameraDifferentials camera_differentials(const Camera& camera, int width, int he
 // and the uvs follow through the barycentrics, ∂b1 = ∂P·(e2 × n)/|n|², ∂b2 = ∂P·(n × e1)/|n|²,
 // ∂uv = ∂b1·(uv1 − uv0) + ∂b2·(uv2 − uv0) — the same exact derivative the rasterizer takes at a pixel centre.
 TextureFootprint hit_footprint(const CameraDifferentials& camera, const WorldGeometry& world, std::size_t t, Vec3 p);
-
-// Where a hit's shadow rays start (shading/shadow_terminator.hpp): `point` on the smooth surface of the
-// vertex normals (Hanika 2021), with the geometric and the smooth normal, both on the side the rays leave.
-// `triangle` is the hit's own triangle (kNoTriangle for a flat origin): from a point above it, a ray into
-// the terminator band crosses the facet's plane, and where it crosses inside the facet that is the facet
-// the smooth surface stands for, not an occluder.
-struct ShadowOrigin {
-  Vec3 point{0.0f};
-  Vec3 geometric_normal{0.0f, 1.0f, 0.0f};
-  Vec3 smooth_normal{0.0f, 1.0f, 0.0f};
-  std::uint32_t triangle = kNoTriangle;
-};
-// The origin at barycentrics b of triangle t, leaving on the side of `side_normal` (its geometric normal,
-// either orientation): the vertex normals turned to that side and shadow_terminator_point.
-ShadowOrigin smooth_shadow_origin(const WorldGeometry& world, std::size_t t, Vec3 b, Vec3 side_normal);
-// A flat surface's origin: p itself, both normals ng (flat shading lights with the face normal).
-inline ShadowOrigin flat_shadow_origin(Vec3 p, Vec3 ng) { return ShadowOrigin{p, ng, ng}; }
-
-// Whether the light is unoccluded from `origin`: a shadow ray from its point, offset off the surface
-// along its geometric normal, to the light's position, or to infinity for a directional light. A light
-// behind both the facet's plane and the smooth tangent plane is blocked by the surface itself
-// (behind_surface); behind the facet's plane only (the terminator band) the ray decides, passing through
-// the origin's own triangle.
-bool light_visible(const WorldGeometry& world, const ShadowOrigin& origin, float magnitude, const ShadingLight& light);
-// The same from surface point p of a flat surface with geometric normal ng (flat_shadow_origin).
-inline bool light_visible(const WorldGeometry& world, Vec3 p, Vec3 ng, float magnitude, const ShadingLight& light) {
-  return light_visible(world, flat_shadow_origin(p, ng), magnitude, light);
-}
 
 // `lights` with the diffuse and specular of every light whose bit in `visible` is 0 set to zero,
 // written into `out` (same size): the lights as a shadowed point sees them. Ambient stays.
