@@ -211,14 +211,9 @@ struct PathTracer {
   // own terms with the shadow rays' visibilities v_l — shade_side(), exactly the ray caster's sum.
   Vec3 lecture_point_lights(const PathVertex& v, std::uint64_t& rays) const {
     std::array<float, kMaxLectureLights> visibility;
-    visibility.fill(1.0f);
     const std::size_t count = std::min(lights.size(), visibility.size());
-    for (std::size_t i = 0; i < count; ++i) {
-      const LightIncidence in = light_incidence(lights[i], v.p);
-      if (in.scale == 0.0f || glm::dot(v.ns, in.to_light) <= 0.0f) continue;
-      ++rays;
-      if (!unoccluded(world, v.origin, v.magnitude, lights[i])) visibility[i] = 0.0f;
-    }
+    rays += light_visibility(world, v.origin, v.magnitude, v.p, &v.ns, std::span<const ShadingLight>(lights.data(), count),
+                             std::span<float>(visibility.data(), count));
     ShadingContext seen = lecture;
     seen.lights = std::span<const ShadingLight>(lecture_lights.data(), count);
     if (v.after_bounce) {  // after a bounce the viewer is where the path came from, along ωo

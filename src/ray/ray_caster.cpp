@@ -28,11 +28,11 @@
 
 namespace shadelab {
 
-void mask_lights(std::span<const ShadingLight> lights, std::span<const std::uint8_t> visible,
+void mask_lights(std::span<const ShadingLight> lights, std::span<const float> visibility,
                  std::span<ShadingLight> out) {
   for (std::size_t i = 0; i < lights.size(); ++i) {
     out[i] = lights[i];
-    if (!visible[i]) out[i].diffuse = out[i].specular = Vec3(0.0f);
+    if (visibility[i] == 0.0f) out[i].diffuse = out[i].specular = Vec3(0.0f);
   }
 }
 
@@ -210,7 +210,7 @@ struct RayCaster {
 
   // Per-tile scratch space, so that no pixel allocates.
   struct Scratch {
-    std::vector<std::uint8_t> visible;
+    std::vector<float> visibility;
     std::vector<ShadingLight> masked;
     bool hit = false;  // whether the last trace() saw the scene (coverage for a transparent picture)
   };
@@ -276,25 +276,15 @@ struct RayCaster {
   const ShadingContext& shadow_context(std::size_t t, Vec3 b, Vec3 p, bool front, const Vec3* lit_normal,
                                        Scratch& scratch, ShadingContext& shadowed) const {
     if (!settings.shadows || lights.empty()) return context;
-    bool any_occluded = false;
     const float magnitude = hit_magnitude(world, t, p);
     const Vec3 ng = world.geometric_normals[t];
     const Vec3 viewer_side_normal = front ? ng : -ng;
     const bool smooth = settings.shading != ShadingModel::flat || settings.lighting == LightingModel::gl;
     const ShadowOrigin origin = smooth ? smooth_shadow_origin(world, t, b, viewer_side_normal)
                                        : flat_shadow_origin(p, viewer_side_normal);
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-      scratch.visible[i] = 1;
-      const LightIncidence in = light_incidence(lights[i], p);
-      if (in.scale == 0.0f) continue;
-      if (lit_normal && glm::dot(*lit_normal, in.to_light) <= 0.0f) continue;
-      if (!unoccluded(world, origin, magnitude, lights[i])) {
-        scratch.visible[i] = 0;
-        any_occluded = true;
-      }
-    }
-    if (!any_occluded) return context;
-    mask_lights(lights, scratch.visible, scratch.masked);
+    light_visibility(world, origin, magnitude, p, lit_normal, lights, scratch.visibility);
+    if (std::find(scratch.visibility.begin(), scratch.visibility.end(), 0.0f) == scratch.visibility.end()) return context;
+    mask_lights(lights, scratch.visibility, scratch.masked);
     shadowed = context;
     shadowed.lights = scratch.masked;
     return shadowed;
@@ -365,7 +355,7 @@ Image render_ray(const Scene& scene, const RenderSettings& settings, const Textu
   Image image(settings.width, settings.height, settings.background);
   if (settings.transparent) image.alpha.assign(image.pixels.size(), 0.0f);
   parallel_for_tiles(settings.width, settings.height, kTileSize, settings.threads, [&](const PixelRect& tile) {
-    RayCaster::Scratch scratch{std::vector<std::uint8_t>(caster.lights.size(), 1),
+    RayCaster::Scratch scratch{std::vector<float>(caster.lights.size(), 1.0f),
                                std::vector<ShadingLight>(caster.lights.size()), false};
     for (int y = tile.min_y; y <= tile.max_y; ++y)
       for (int x = tile.min_x; x <= tile.max_x; ++x) {

@@ -63,4 +63,18 @@ bool unoccluded(const WorldGeometry& world, const ShadowOrigin& origin, float ma
   return !world.accelerator.occluded(Ray{o, d / distance, 0.0f, distance});
 }
 
+std::size_t light_visibility(const WorldGeometry& world, const ShadowOrigin& origin, float magnitude, Vec3 p,
+                             const Vec3* facing, std::span<const ShadingLight> lights, std::span<float> visibility) {
+  std::size_t rays = 0;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    visibility[i] = 1.0f;
+    const LightIncidence in = light_incidence(lights[i], p);
+    if (in.scale == 0.0f) continue;
+    if (facing && glm::dot(*facing, in.to_light) <= 0.0f) continue;
+    ++rays;
+    if (!unoccluded(world, origin, magnitude, lights[i])) visibility[i] = 0.0f;
+  }
+  return rays;
+}
+
 }  // namespace shadelab

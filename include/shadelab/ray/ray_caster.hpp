@@ -58,9 +58,9 @@ CameraDifferentials camera_differentials(const Camera& camera, int width, int he
 // ∂uv = ∂b1·(uv1 − uv0) + ∂b2·(uv2 − uv0) — the same exact derivative the rasterizer takes at a pixel centre.
 TextureFootprint hit_footprint(const CameraDifferentials& camera, const WorldGeometry& world, std::size_t t, Vec3 p);
 
-// `lights` with the diffuse and specular of every light whose bit in `visible` is 0 set to zero,
-// written into `out` (same size): the lights as a shadowed point sees them. Ambient stays.
-void mask_lights(std::span<const ShadingLight> lights, std::span<const std::uint8_t> visible,
+// `lights` with the diffuse and specular of every light whose entry in `visibility` (light_visibility) is 0
+// set to zero, written into `out` (same size): the lights as a shadowed point sees them. Ambient stays.
+void mask_lights(std::span<const ShadingLight> lights, std::span<const float> visibility,
                  std::span<ShadingLight> out);
 
 }  // namespace shadelab

@@ -3,7 +3,9 @@
 // shadows and the path tracer's next-event estimation both ask it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "shadelab/ray/world.hpp"
 #include "shadelab/shading/lighting.hpp"
@@ -37,5 +39,12 @@ bool unoccluded(const WorldGeometry& world, const ShadowOrigin& origin, float ma
 // `origin`: the segment between both points, each end offset off its own surface toward the other.
 bool unoccluded(const WorldGeometry& world, const ShadowOrigin& origin, float magnitude, Vec3 q, Vec3 ng_q,
                 float magnitude_q);
+
+// The shadow rays of one hit point p, light by light from `origin`: visibility[i] = 0 where lights[i] is
+// occluded (unoccluded() above), 1 elsewhere. A light that adds nothing at p anyway — att·spot = 0, or
+// behind `facing` (the lit side's shading normal) when given — casts no ray and stays 1. Returns the
+// number of shadow rays cast. `visibility` has lights.size() entries.
+std::size_t light_visibility(const WorldGeometry& world, const ShadowOrigin& origin, float magnitude, Vec3 p,
+                             const Vec3* facing, std::span<const ShadingLight> lights, std::span<float> visibility);
 
 }  // namespace shadelab
