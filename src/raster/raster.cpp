@@ -98,16 +98,10 @@ namespace {
 
 // Object indices in range (and, with shadows, every mesh sound: the maps draw each before any is drawn here).
 void validate_objects(const Scene& scene, bool check_meshes) {
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const Object& object = scene.objects[i];
-    const std::string where = "objects[" + std::to_string(i) + "]";
-    if (object.mesh >= scene.meshes.size())
-      throw InputError(scene.name, where, "mesh index " + std::to_string(object.mesh) + " is out of range");
-    if (object.material >= scene.materials.size())
-      throw InputError(scene.name, where, "material index " + std::to_string(object.material) + " is out of range");
-    if (check_meshes)
+  validate_object_indices(scene);
+  if (check_meshes)
+    for (const Object& object : scene.objects)
       validate_mesh_view(MeshView{scene.meshes[object.mesh].positions, {}, {}, scene.meshes[object.mesh].indices});
-  }
 }
 
 }  // namespace

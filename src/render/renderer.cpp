@@ -57,17 +57,6 @@ Image downsample(const Image& big, int s) {
   return out;
 }
 
-void validate_objects(const Scene& scene) {
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const Object& object = scene.objects[i];
-    const std::string where = "objects[" + std::to_string(i) + "]";
-    if (object.mesh >= scene.meshes.size())
-      throw InputError(scene.name, where, "mesh index " + std::to_string(object.mesh) + " is out of range");
-    if (object.material >= scene.materials.size())
-      throw InputError(scene.name, where, "material index " + std::to_string(object.material) + " is out of range");
-  }
-}
-
 bool has_normal_map(const Material& m) { return !m.front.normal_map.empty() || !m.back.normal_map.empty(); }
 
 // Per object: whether its material has a normal map and its mesh the uvs to orient one (world.cpp's rule).
@@ -173,16 +162,16 @@ struct Renderer::Prepared {
 
 Renderer::Renderer(Scene scene) : p_(std::make_unique<Prepared>()) {
   p_->owned = std::move(scene);
+  validate_object_indices(p_->owned);  // first: validate_scene counts triangles through them
   validate_scene(p_->owned);
-  validate_objects(p_->owned);
   p_->complete_meshes();
   p_->load();
 }
 
 Renderer::Renderer(const Scene* borrowed) : p_(std::make_unique<Prepared>()) {
   p_->scene = borrowed;
+  validate_object_indices(*borrowed);
   validate_scene(*borrowed);
-  validate_objects(*borrowed);
   p_->complete_meshes();
   p_->load();
 }

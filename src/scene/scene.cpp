@@ -1,5 +1,8 @@
 #include "shadelab/scene/scene.hpp"
 
+#include <string>
+
+#include "shadelab/core/error.hpp"
 #include "shadelab/core/transform.hpp"
 
 namespace shadelab {
@@ -15,6 +18,17 @@ Bounds Scene::bounds() const {
   for (const Object& o : objects)
     for (const Vec3& p : meshes[o.mesh].positions) b.extend(transform_point(o.transform, p));
   return b;
+}
+
+void validate_object_indices(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& object = scene.objects[i];
+    const std::string where = "objects[" + std::to_string(i) + "]";
+    if (object.mesh >= scene.meshes.size())
+      throw InputError(scene.name, where, "mesh index " + std::to_string(object.mesh) + " is out of range");
+    if (object.material >= scene.materials.size())
+      throw InputError(scene.name, where, "material index " + std::to_string(object.material) + " is out of range");
+  }
 }
 
 std::vector<Light> lights_for_global_illumination(const std::vector<Light>& lights) {

@@ -222,5 +222,19 @@ TEST(Renderer, RejectsBadIndicesAndAnotherMaterialCount) {
   EXPECT_THROW(renderer.render(bad), InputError);
 }
 
+// An object's mesh index is checked before anything reads the mesh through it (counting the scene's
+// triangles did, past the end of the meshes): one clear error naming the object.
+TEST(Renderer, RejectsAMeshIndexOutOfRangeBeforeReadingTheMesh) {
+  Scene scene = torus_scene();
+  scene.objects[0].mesh = 7;
+  try {
+    Renderer renderer(scene);
+    FAIL() << "no error for mesh index 7 of " << scene.meshes.size() << " meshes";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("objects[0]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mesh index 7 is out of range"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -39,4 +39,9 @@ struct Scene {
   Bounds bounds() const;
 };
 
+// Throws InputError (scene.name, "objects[i]") for the first object whose mesh or material index is out of
+// range. Every other function of a scene (triangle_count, bounds) and every back end assume they are in
+// range: the Renderer checks this first, once.
+void validate_object_indices(const Scene& scene);
+
 }  // namespace shadelab
