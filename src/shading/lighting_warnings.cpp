@@ -55,20 +55,22 @@ std::vector<std::string> lighting_warnings(const Scene& scene, const RenderSetti
                                     "model renders it as given", side_name(m, back), side.shininess));
       }
     }
-    int enabled_gl = 0;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
       const Light& light = scene.lights[i];
       const auto* gl = std::get_if<GlLight>(&light.source);
       if (!gl || !light.enabled) continue;
-      ++enabled_gl;
       if (gl->spot_exponent > kOpenGlMaxExponent)
         out.push_back(fmt::format("lights[{}]: spot_exponent {:g} is above OpenGL's 128 (glLight would refuse it); "
                                   "the gl model renders it as given", i, gl->spot_exponent));
     }
-    if (enabled_gl > GlLight::kOpenGlLights)
-      out.push_back(fmt::format("{} gl lights are enabled; OpenGL stops at {} (GL_MAX_LIGHTS), this renderer lights "
-                                "with all of them", enabled_gl, GlLight::kOpenGlLights));
   }
+  // OpenGL's limit is the lights' own, whatever model lights with them.
+  const auto enabled_gl = std::count_if(scene.lights.begin(), scene.lights.end(), [](const Light& light) {
+    return light.enabled && std::holds_alternative<GlLight>(light.source);
+  });
+  if (enabled_gl > GlLight::kOpenGlLights)
+    out.push_back(fmt::format("{} gl lights are enabled; OpenGL stops at {} (GL_MAX_LIGHTS), this renderer lights "
+                              "with all of them", enabled_gl, GlLight::kOpenGlLights));
 
   // The built-in scenes scale their specular lobes for looks (builtin_scenes.cpp) and are not a user's to
   // fix; every scene or model file a user gives is checked.

@@ -84,6 +84,8 @@ TEST(LightingWarnings, MoreThanEightEnabledGlLightsWarnOnce) {
   const auto warnings = lighting_warnings(scene_with(plain, lights), with_model(LightingModel::gl));
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_TRUE(mentions(warnings, "9 gl lights", "stops at 8"));
+  // The limit is OpenGL's lights' own, under any model that lights with them.
+  EXPECT_TRUE(mentions(lighting_warnings(scene_with(plain, lights), with_model(LightingModel::phong)), "9 gl lights"));
 }
 
 TEST(LightingWarnings, AMaterialThatReflectsMoreThanItReceivesIsNamed) {
