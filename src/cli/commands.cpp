@@ -313,21 +313,14 @@ int sheet_command(const SheetOptions& options) {
 
 namespace {
 
-// A JSON string literal: quotes, backslashes and control characters escaped.
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char ch : text) {
-    if (ch == '"' || ch == '\\') out += fmt::format("\\{}", ch);
-    else if (static_cast<unsigned char>(ch) < 0x20) out += fmt::format("\\u{:04x}", static_cast<unsigned>(ch));
-    else out += ch;
-  }
-  return out + "\"";
-}
-
-std::string frame_json(const BenchResult& r) {
-  return fmt::format("\"frame_ms\": {{\"median\": {:.3f}, \"min\": {:.3f}, \"max\": {:.3f}}}, \"frames\": {}, "
-                     "\"prepare_ms\": {:.3f}, \"triangles\": {}, \"width\": {}, \"height\": {}",
-                     r.median_ms, r.min_ms, r.max_ms, r.frames, r.prepare_ms, r.triangles, r.width, r.height);
+// The frame figures of one timed workload, as `bench --json` writes them.
+nlohmann::json frame_json(const BenchResult& r) {
+  return {{"frame_ms", {{"median", r.median_ms}, {"min", r.min_ms}, {"max", r.max_ms}}},
+          {"frames", r.frames},
+          {"prepare_ms", r.prepare_ms},
+          {"triangles", r.triangles},
+          {"width", r.width},
+          {"height", r.height}};
 }
 
 // SCENE loaded once (load_ms), prepared once, its frames timed.
@@ -344,11 +337,17 @@ int bench_scene(const BenchOptions& options) {
   const double rss = peak_rss_mb();
   const int threads = resolve_threads(settings.threads);
   if (options.json) {
-    std::printf("{\"scene\": %s, \"backend\": \"%s\", \"lighting\": \"%s\", \"shading\": \"%s\", \"shadows\": %s, "
-                "\"threads\": %d, \"warmups\": %d, %s, \"load_ms\": %.3f, \"peak_rss_mb\": %.1f}\n",
-                json_string(options.scene).c_str(), std::string(to_string(settings.backend)).c_str(),
-                std::string(to_string(settings.lighting)).c_str(), std::string(to_string(settings.shading)).c_str(),
-                settings.shadows ? "true" : "false", threads, warmups, frame_json(r).c_str(), load_ms, rss);
+    nlohmann::json report = frame_json(r);
+    report.update({{"scene", options.scene},
+                   {"backend", to_string(settings.backend)},
+                   {"lighting", to_string(settings.lighting)},
+                   {"shading", to_string(settings.shading)},
+                   {"shadows", settings.shadows},
+                   {"threads", threads},
+                   {"warmups", warmups},
+                   {"load_ms", load_ms},
+                   {"peak_rss_mb", rss}});
+    std::printf("%s\n", report.dump().c_str());
     return 0;
   }
   std::printf("%s: %dx%d, %s lighting, %s shading, %s%s, %zu triangles, %d threads\n", options.scene.c_str(), r.width,
@@ -373,12 +372,14 @@ int bench_command(const BenchOptions& options) {
   if (!options.json)
     std::printf("%-68s %9s %9s %10s %10s %8s %8s\n", "workload", "triangles", "size", "prepare ms", "median ms", "min ms",
                 "max ms");
-  std::string rows;
+  nlohmann::json rows = nlohmann::json::array();
   for (BenchCase& c : cases) {
     const std::string size = fmt::format("{}x{}", c.settings.width, c.settings.height);
     const BenchResult r = run_bench_case(std::move(c), frames, warmups);
     if (options.json) {
-      rows += fmt::format("{}\n  {{\"name\": {}, {}}}", rows.empty() ? "" : ",", json_string(r.name), frame_json(r));
+      nlohmann::json row = frame_json(r);
+      row["name"] = r.name;
+      rows.push_back(std::move(row));
       continue;
     }
     std::printf("%-68s %9zu %9s %10.1f %10.1f %8.1f %8.1f\n", r.name.c_str(), r.triangles, size.c_str(), r.prepare_ms,
@@ -386,8 +387,10 @@ int bench_command(const BenchOptions& options) {
     std::fflush(stdout);
   }
   if (options.json) {
-    std::printf("{\"cases\": [%s\n], \"frames\": %d, \"warmups\": %d, \"cores\": %d, \"peak_rss_mb\": %.1f}\n",
-                rows.c_str(), frames, warmups, resolve_threads(0), peak_rss_mb());
+    const nlohmann::json report = {{"cases", rows},        {"frames", frames},
+                                   {"warmups", warmups},  {"cores", resolve_threads(0)},
+                                   {"peak_rss_mb", peak_rss_mb()}};
+    std::printf("%s\n", report.dump(2).c_str());
     return 0;
   }
   std::printf("(median of the frames timed: %d per workload after %d warm-up; each prepared once; all threads = %d; peak memory %.1f MiB)\n",

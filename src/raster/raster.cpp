@@ -29,42 +29,52 @@ ObjectUniforms make_object_uniforms(const Mat4& view_projection, const Mat4& mod
   return u;
 }
 
-// shade() for a batch: the side by facing (the back side, normal flipped, only with two-sided lighting),
-// each interpolated normal renormalised as fragment() does.
-void PhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing) const {
+namespace {
+
+// Each interpolated normal of the batch renormalised as fragment() does, and flipped for the back side.
+void orient_normals(FragmentBatch<6>& batch, bool back) {
+  auto& v = batch.varying;
+  for (std::size_t k = 0; k < batch.count; ++k) {
+    const Vec3 normal = safe_normalize(Vec3(v[3][k], v[4][k], v[5][k]));
+    const Vec3 lit = back ? -normal : normal;
+    v[3][k] = lit.x, v[4][k] = lit.y, v[5][k] = lit.z;
+  }
+}
+
+// One shade_batch() over the batch's oriented points with the chosen side of the material (visibilities
+// lights × N, light-major, or none).
+void shade_oriented(const ObjectUniforms& u, FragmentBatch<6>& batch, bool back, std::span<const float> visibility = {}) {
   const std::size_t n = batch.count;
   auto& v = batch.varying;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3 normal = safe_normalize(Vec3(v[3][k], v[4][k], v[5][k]));
-    v[3][k] = normal.x, v[4][k] = normal.y, v[5][k] = normal.z;
-  }
-  const bool back = !front_facing && u.context->two_sided;
   ShadingContext context = *u.context;
-  context.two_sided = false;  // the side is chosen here, and the normal flipped below
-  if (back)
-    for (std::size_t k = 0; k < n; ++k) v[3][k] = -v[3][k], v[4][k] = -v[4][k], v[5][k] = -v[5][k];
+  context.two_sided = false;  // the side is chosen by the caller, and the normal flipped
   const auto span = [n](std::vector<float>& a) { return std::span<float>(a.data(), n); };
   const PointBatch points{span(v[0]), span(v[1]), span(v[2]), span(v[3]), span(v[4]), span(v[5]), {}};
   shade_batch(context, points, colours_of(back ? u.material->back : u.material->front),
-              ColourBatch{span(batch.r), span(batch.g), span(batch.b)});
+              ColourBatch{span(batch.r), span(batch.g), span(batch.b)}, visibility);
+}
+
+}  // namespace
+
+// shade() for a batch: the side by facing (the back side, normal flipped, only with two-sided lighting).
+void PhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing) const {
+  const bool back = !front_facing && u.context->two_sided;
+  orient_normals(batch, back);
+  shade_oriented(u, batch, back);
 }
 
 // The tile loop (tile.hpp) takes the batched fragment stage of both Phong shaders, and the vertex stage
 // (vertex.hpp) Gouraud's batched vertex stage.
 static_assert(BatchFragmentShader<PhongShader> && BatchFragmentShader<ShadowedPhongShader>);
 
-// fragment() for a batch: the normals renormalised and oriented by side as PhongShader::fragment_batch()
-// does, each pixel's light visibilities (lights × N, light-major; 1 for the lights past the shadowed ones),
-// then one shade_batch() — without visibilities where no pixel of the batch is shadowed.
+// fragment() for a batch: the normals oriented as PhongShader::fragment_batch() does, each pixel's light
+// visibilities (lights × N, light-major; 1 for the lights past the shadowed ones), then one shade_batch() —
+// without visibilities where no pixel of the batch is shadowed.
 void ShadowedPhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_facing, const Face& face) const {
   const std::size_t n = batch.count;
-  auto& v = batch.varying;
+  const auto& v = batch.varying;
   const bool back = !front_facing && phong.u.context->two_sided;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3 normal = safe_normalize(Vec3(v[3][k], v[4][k], v[5][k]));
-    const Vec3 lit = back ? -normal : normal;
-    v[3][k] = lit.x, v[4][k] = lit.y, v[5][k] = lit.z;
-  }
+  orient_normals(batch, back);
   const std::size_t lights = phong.u.context->lights.size();
   thread_local std::vector<float> visibility;
   visibility.assign(lights * n, 1.0f);
@@ -78,13 +88,7 @@ void ShadowedPhongShader::fragment_batch(FragmentBatch<6>& batch, bool front_fac
     any_shadowed = true;
     for (std::size_t i = 0; i < at.count && i < lights; ++i) visibility[i * n + k] = at.value[i];
   }
-  ShadingContext context = *phong.u.context;
-  context.two_sided = false;  // the side is chosen here, and the normal flipped above
-  const auto span = [n](std::vector<float>& a) { return std::span<float>(a.data(), n); };
-  const PointBatch points{span(v[0]), span(v[1]), span(v[2]), span(v[3]), span(v[4]), span(v[5]), {}};
-  shade_batch(context, points, colours_of(back ? phong.u.material->back : phong.u.material->front),
-              ColourBatch{span(batch.r), span(batch.g), span(batch.b)},
-              any_shadowed ? std::span<const float>(visibility) : std::span<const float>());
+  shade_oriented(phong.u, batch, back, any_shadowed ? std::span<const float>(visibility) : std::span<const float>());
 }
 
 // vertex() for a chunk: world positions and normals into arrays, then the front colours, and with

@@ -105,11 +105,7 @@ struct Renderer::Prepared {
     };
     for (std::size_t m = 0; m < scene->meshes.size(); ++m) {
       if (!incomplete(scene->meshes[m], m)) continue;
-      if (scene != &owned) {  // a borrowed scene is copied before it is changed
-        owned = *scene;
-        scene = &owned;
-      }
-      Mesh& mesh = owned.meshes[m];
+      Mesh& mesh = editable().meshes[m];  // a borrowed scene is copied before it is changed
       if (mesh.normals.size() != mesh.positions.size()) compute_smooth_normals(mesh);
       if (wants_tangents[m] && mesh.tangents.size() != mesh.positions.size()) compute_tangents(mesh);
     }
