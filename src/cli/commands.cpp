@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/input.hpp"
 #include "shadelab/core/transform.hpp"
 #include "shadelab/image/io.hpp"
 #include "shadelab/ray/embree_accel.hpp"
@@ -146,9 +147,10 @@ Scene load_viewed_scene(const std::string& name, const ViewOptions& view, const 
     }
   }
   const std::size_t triangles = scene.triangle_count();
-  if (view.max_triangles && triangles > *view.max_triangles)
+  // The loaders counted before loading; a built-in scene (or a budget set after loading) is held here.
+  if (triangles > input_limits().triangles)
     throw InputError(scene.name, "", fmt::format("{} triangles is over the budget of --max-triangles {}", triangles,
-                                                 *view.max_triangles));
+                                                 input_limits().triangles));
   if (view.orthographic && !scene.camera.orthographic()) {
     // The orthographic view volume as tall as the perspective one where it meets the target.
     Camera& c = scene.camera;
@@ -239,7 +241,7 @@ int render_command(const RenderOptions& options) {
   if (settings.backend == Backend::path)
     for (std::string& w : path_ignored_flags(options.settings, settings)) warnings.push_back(std::move(w));
   if (!options.quiet)
-    for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
+    for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", printable(w, 300).c_str());
   const OutputEncoding encoding = encoding_for(image_format_for(options.output), settings.output);
   std::string extra;
   bool stopped = false, over_time = false;
@@ -303,7 +305,7 @@ int sheet_command(const SheetOptions& options) {
     for (std::string& w : lighting_warnings(scene, row))
       if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(std::move(w));
   }
-  for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
+  for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", printable(w, 300).c_str());
   const Image sheet = make_comparison_sheet(scene, settings, layout);
   write_image(options.output, sheet, encode_settings(settings));
   std::printf("shadelab: wrote %s (%zu x %zu renders of %s)\n", absolute(options.output).c_str(),
@@ -331,7 +333,7 @@ int bench_scene(const BenchOptions& options) {
   RenderSettings settings = scene.settings;
   apply_overrides(options.settings, settings);
   validate_settings(settings);
-  for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "shadelab: warning: %s\n", printable(w, 300).c_str());
   const int warmups = options.warmups.value_or(3);
   const BenchResult r = run_bench_case(BenchCase{options.scene, std::move(scene), settings}, options.frames.value_or(15), warmups);
   const double rss = peak_rss_mb();
@@ -432,7 +434,7 @@ int info_command(const std::string& path, const std::optional<std::string>& up) 
     out += fmt::format("camera: \"{}\" ({}) at {} looking at {}\n", c.name, c.camera.orthographic() ? "orthographic" : "perspective",
                        vec3_text(transform_point(turn, c.camera.eye)), vec3_text(transform_point(turn, c.camera.target)));
   out += fmt::format("warnings:  {}\n", model.warnings.size());
-  for (const std::string& w : model.warnings) out += fmt::format("warning: {}\n", w);
+  for (const std::string& w : model.warnings) out += fmt::format("warning: {}\n", printable(w, 300));
   std::fputs(out.c_str(), stdout);
   return 0;
 }

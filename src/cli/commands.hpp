@@ -38,7 +38,6 @@ void apply_overrides(const SettingsOverrides& overrides, RenderSettings& setting
 // How to look at and budget a scene.
 struct ViewOptions {
   bool orthographic = false;               // glOrtho; without a new view direction, with the same framing
-  std::optional<std::size_t> max_triangles;  // refuse scenes larger than this
   std::optional<std::string> view;         // front, back, left, right, top, bottom, iso (framing.hpp)
   std::optional<double> azimuth, elevation;  // degrees; either alone keeps the other's default
   bool camera_from_file = false;           // a model file's first camera

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "shadelab/core/error.hpp"
+#include "shadelab/core/input.hpp"
 #include "shadelab/scene/settings.hpp"
 
 namespace {
@@ -91,6 +93,22 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
                         "alpha 0 where nothing was hit (PNG RGBA, EXR); not for .ppm or .pfm");
 }
 
+// The budgets every loader checks before it allocates (shadelab/core/input.hpp has the defaults).
+void add_limit_flags(CLI::App& app, shadelab::InputLimits& limits) {
+  const auto budget = [&app](const std::string& name, std::uint64_t& target, const std::string& help) {
+    app.add_option(name, target, help + " (default " + std::to_string(target) + ")")
+        ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62))
+        ->group("Budgets");
+  };
+  budget("--max-triangles", limits.triangles, "refuse scenes with more triangles than this, counted before loading");
+  budget("--max-vertices", limits.vertices, "refuse scenes with more vertices than this");
+  budget("--max-instances", limits.instances, "refuse glTF node graphs that instance more nodes than this");
+  budget("--max-texture-pixels", limits.texture_pixels, "refuse images (textures) larger than this many pixels");
+  budget("--max-texture-bytes", limits.texture_bytes, "refuse scenes whose decoded textures take more bytes than this");
+  budget("--max-file-bytes", limits.file_bytes, "refuse input files larger than this");
+  budget("--max-polygon-corners", limits.polygon_corners, "refuse OBJ faces with more corners than this");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,6 +117,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("shadelab ") + SHADELAB_VERSION);
   app.require_subcommand(1);
 
+  shadelab::InputLimits limits = shadelab::input_limits();
   shadelab::cli::RenderOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "render a scene to an image file");
   render_cmd->add_option("scene", render.scene, "a .json scene file, a model (.obj .gltf .glb .stl .ply), or a built-in name (default: showcase)");
@@ -106,8 +125,6 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("-q,--quiet", render.quiet, "print nothing on success");
   render_cmd->add_flag("--json", render.json, "print what was rendered as one JSON object (output, size, models, encoding, seconds, warnings)");
   render_cmd->add_flag("--ortho", render.view.orthographic, "orthographic camera with the same framing");
-  optional_option(*render_cmd, "--max-triangles", render.view.max_triangles,
-                  "refuse scenes with more triangles than this (a size budget)");
   optional_option(*render_cmd, "--max-seconds", render.max_seconds,
                   "path tracer: stop after this long with the samples done so far (a time budget)")
       ->check(kFinite & CLI::PositiveNumber);
@@ -125,6 +142,7 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--camera-from-file", render.view.camera_from_file,
                        "look through the model file's first camera (glTF) instead of framing it");
   add_settings_flags(*render_cmd, render.settings);
+  add_limit_flags(*render_cmd, limits);
 
   shadelab::cli::SheetOptions sheet;
   CLI::App* sheet_cmd = app.add_subcommand("sheet", "render a labelled grid: lighting models x shading models");
@@ -137,6 +155,7 @@ int main(int argc, char** argv) {
   sheet_cmd->add_option("--cell-width", sheet.cell_width, "width of one render")->check(CLI::Range(16, 4096));
   sheet_cmd->add_option("--cell-height", sheet.cell_height, "height of one render")->check(CLI::Range(16, 4096));
   add_settings_flags(*sheet_cmd, sheet.settings);
+  add_limit_flags(*sheet_cmd, limits);
 
   app.add_subcommand("scenes", "list the built-in scenes");
 
@@ -150,6 +169,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--quick", bench.quick, "the named workloads at 10k triangles only");
   bench_cmd->add_flag("--json", bench.json, "print one JSON object");
   add_settings_flags(*bench_cmd, bench.settings);
+  add_limit_flags(*bench_cmd, limits);
 
   std::string info_file;
   CLI::App* info_cmd = app.add_subcommand("info", "print what a model file holds: meshes, triangles, materials, bounds, warnings");
@@ -157,6 +177,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> info_up;
   optional_option(*info_cmd, "--up", info_up, "the file's up axis, y or z, as for render (default: z for STL, y otherwise)")
       ->check(CLI::IsMember({"y", "z"}));
+  add_limit_flags(*info_cmd, limits);
 
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
@@ -174,10 +195,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // One clear line and exit code 2 for every mistake on the command line.
-    std::fprintf(stderr, "shadelab: %s (see shadelab --help)\n", e.what());
+    std::fprintf(stderr, "shadelab: %s (see shadelab --help)\n", shadelab::printable(e.what(), 300).c_str());
     return 2;
   }
 
+  shadelab::set_input_limits(limits);
   using namespace shadelab::cli;
   if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });

@@ -32,6 +32,7 @@
 #include <tinyexr.h>
 
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/input.hpp"
 #include "shadelab/core/parallel.hpp"
 
 namespace shadelab {
@@ -45,12 +46,15 @@ constexpr long long kMaxPixels = 1LL << 28;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) { throw InputError(path, "", what); }
 
+// Checked on the header's size, before anything is decoded: a small file can declare a huge image.
 void check_dimensions(const std::string& path, long long width, long long height) {
   if (width < 1 || height < 1)
     fail(path, "image size " + std::to_string(width) + "x" + std::to_string(height) + " is empty");
   if (width > kMaxSide || height > kMaxSide || width * height > kMaxPixels)
     fail(path, "image size " + std::to_string(width) + "x" + std::to_string(height) + " is too large (at most " +
                    std::to_string(kMaxSide) + " on a side and " + std::to_string(kMaxPixels) + " pixels)");
+  check_budget(path, "image size " + std::to_string(width) + "x" + std::to_string(height) + " (in pixels)",
+               static_cast<std::uint64_t>(width * height), input_limits().texture_pixels, "--max-texture-pixels");
 }
 
 std::string lower(std::string s) {
@@ -221,13 +225,7 @@ std::string encode_exr(const std::string& path, const Image& encoded) {
 
 // ---- decoders: the bytes of a file → a linear float image ---------------------------------------
 
-std::string read_whole_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot open the file: ") + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) fail(path, "cannot read the file");
-  return bytes;
-}
+std::string read_whole_file(const std::string& path) { return read_input_file(path); }
 
 Image decode_with_stb(const std::string& path, const std::string& bytes) {
   if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) fail(path, "file too large");
@@ -538,6 +536,12 @@ OutputEncoding write_image(const std::string& path, const Image& linear, const E
   }
   write_file_atomically(path, bytes);
   return *resolved.encoding;
+}
+
+bool encoded_image_size(const unsigned char* bytes, std::size_t size, int& width, int& height) {
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) return false;
+  int components = 0;
+  return stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &components) != 0;
 }
 
 Image read_image(const std::string& path) {

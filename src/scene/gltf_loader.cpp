@@ -18,8 +18,11 @@
 // is ignored (inverse-square everywhere).
 //
 // glTF 1.0 files and Draco-compressed meshes, which tinygltf cannot read, go to assimp instead.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <fstream>
 #include <unordered_set>
 
@@ -30,6 +33,8 @@
 #include "scene/gltf_accessors.hpp"
 #include "scene/model_loaders.hpp"
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/input.hpp"
+#include "shadelab/image/io.hpp"
 #include "shadelab/core/transform.hpp"
 
 namespace shadelab::detail {
@@ -39,8 +44,6 @@ using DMat4 = glm::dmat4;
 
 // Depth of a sane node hierarchy; deeper is a cycle tinygltf let through or a hostile file.
 constexpr int kMaxDepth = 256;
-// Triangles after instancing: beyond this a file is a memory bomb, not a model.
-constexpr std::size_t kMaxTriangles = std::size_t{1} << 27;
 
 std::string read_head(const std::string& path, std::size_t bytes) {
   std::ifstream in(path, std::ios::binary);
@@ -133,8 +136,6 @@ class Walker {
       Mesh mesh = primitive(gm.primitives[p], where);
       if (mesh.positions.empty()) continue;
       bake(mesh, world);
-      triangles_ += mesh.triangle_count();
-      if (triangles_ > kMaxTriangles) throw InputError(c_.path, "", "more than 134 million triangles (refused)");
       const int material = gm.primitives[p].material;
       out_.mesh_materials.push_back(material >= 0 ? static_cast<std::uint32_t>(material) : ~0u);  // ~0: the default
       out_.mesh_names.push_back(fmt::format("{}{}", gm.name.empty() ? fmt::format("mesh {}", index) : gm.name,
@@ -287,8 +288,123 @@ class Walker {
   ModelData& out_;
   std::unordered_set<int> on_path_;
   std::unordered_set<std::string> notes_;
-  std::size_t triangles_ = 0;
 };
+
+// What drawing the node graph would cost, from the counts the file declares, before any of it is done.
+// A node graph may be a DAG (a child listed twice, at every level): 40 levels make 2^40 instances from
+// 1 KB, so the sums are memoised per node and saturate instead of overflowing.
+class InstancingEstimate {
+ public:
+  explicit InstancingEstimate(const tinygltf::Model& m) : m_(m), nodes_(m.nodes.size()) {}
+
+  struct Cost {
+    std::uint64_t visits = 0, triangles = 0, vertices = 0;
+  };
+
+  Cost of(int index, int depth = 0) {
+    if (index < 0 || static_cast<std::size_t>(index) >= m_.nodes.size() || depth > kMaxDepth) return {};
+    Entry& e = nodes_[static_cast<std::size_t>(index)];
+    if (e.state == State::done) return e.cost;
+    if (e.state == State::visiting) return {};  // a cycle: the walk leaves it out
+    e.state = State::visiting;
+    const tinygltf::Node& n = m_.nodes[static_cast<std::size_t>(index)];
+    Cost c{1, 0, 0};
+    if (n.mesh >= 0) add(c, mesh_cost(n.mesh));
+    for (int child : n.children) add(c, of(child, depth + 1));
+    e.cost = c;
+    e.state = State::done;
+    return c;
+  }
+
+  Cost mesh_cost(int index) const {
+    Cost c;
+    if (index < 0 || static_cast<std::size_t>(index) >= m_.meshes.size()) return c;
+    for (const tinygltf::Primitive& prim : m_.meshes[static_cast<std::size_t>(index)].primitives) {
+      const std::uint64_t positions = count_of(prim.attributes.count("POSITION") ? prim.attributes.at("POSITION") : -1);
+      const std::uint64_t corners = prim.indices >= 0 ? count_of(prim.indices) : positions;
+      c.vertices = saturating_add(c.vertices, positions);
+      c.triangles = saturating_add(c.triangles, corners);  // at most one triangle per corner (fans, strips, lists)
+    }
+    return c;
+  }
+
+  static std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+
+ private:
+  enum class State { unseen, visiting, done };
+  struct Entry {
+    State state = State::unseen;
+    Cost cost;
+  };
+  std::uint64_t count_of(int accessor) const {
+    if (accessor < 0 || static_cast<std::size_t>(accessor) >= m_.accessors.size()) return 0;
+    return m_.accessors[static_cast<std::size_t>(accessor)].count;
+  }
+  static void add(Cost& a, const Cost& b) {
+    a.visits = saturating_add(a.visits, b.visits);
+    a.triangles = saturating_add(a.triangles, b.triangles);
+    a.vertices = saturating_add(a.vertices, b.vertices);
+  }
+  const tinygltf::Model& m_;
+  std::vector<Entry> nodes_;
+};
+
+void check_instancing(const tinygltf::Model& model, const std::vector<int>& roots, bool loose_meshes, const std::string& path) {
+  InstancingEstimate estimate(model);
+  InstancingEstimate::Cost total;
+  auto add = [&](const InstancingEstimate::Cost& c) {
+    total.visits = InstancingEstimate::saturating_add(total.visits, c.visits);
+    total.triangles = InstancingEstimate::saturating_add(total.triangles, c.triangles);
+    total.vertices = InstancingEstimate::saturating_add(total.vertices, c.vertices);
+  };
+  if (loose_meshes)
+    for (std::size_t i = 0; i < model.meshes.size(); ++i) add(estimate.mesh_cost(static_cast<int>(i)));
+  for (int root : roots) add(estimate.of(root));
+  const InputLimits limits = input_limits();
+  check_budget(path, "the node graph (node instances)", total.visits, limits.instances, "--max-instances");
+  check_budget(path, "the meshes as instanced (triangles, at most)", total.triangles, limits.triangles, "--max-triangles");
+  check_budget(path, "the meshes as instanced (vertices)", total.vertices, limits.vertices, "--max-vertices");
+}
+
+// File access for tinygltf (its buffers and images): regular files only, read with a bound. Its own
+// FileExists opens the file to see, which waits for ever on a FIFO; a stat does not.
+bool file_exists(const std::string& path, void*) {
+  struct stat status {};
+  return ::stat(path.c_str(), &status) == 0;
+}
+
+// The first refusal is kept whole, to be thrown as it is once tinygltf gives up (its own message would
+// wrap it in two copies of the path).
+bool read_whole_file(std::vector<unsigned char>* out, std::string* error, const std::string& path, void* user) {
+  try {
+    const std::string bytes = read_input_file(path);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const InputError& e) {
+    auto* first = static_cast<std::optional<InputError>*>(user);
+    if (!*first) first->emplace(e);
+    if (error) *error += std::string(e.what()) + "\n";
+    return false;
+  }
+}
+
+// Images inside the file: the header's size is checked against the budget before tinygltf decodes.
+// External images are decoded by the project itself, from their path (gltf_materials.cpp), with the same check.
+bool load_image_data(tinygltf::Image* image, int index, std::string* error, std::string* warning, int width, int height,
+                     const unsigned char* bytes, int size, void* user) {
+  int w = 0, h = 0;
+  if (size > 0 && encoded_image_size(bytes, static_cast<std::size_t>(size), w, h)) {
+    const std::uint64_t pixels = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+    const std::uint64_t limit = input_limits().texture_pixels;
+    if (pixels > limit) {
+      if (error)
+        *error += fmt::format("images[{}] is {}x{}, over the limit of {} pixels (raise it with --max-texture-pixels)\n", index,
+                              w, h, limit);
+      return false;
+    }
+  }
+  return tinygltf::LoadImageData(image, index, error, warning, width, height, bytes, size, user);
+}
 
 // The nodes to draw: the default scene, else scene 0, else (no scenes) every node nobody parents.
 std::vector<int> root_nodes(const tinygltf::Model& m, const std::string& path, ModelData& out) {
@@ -325,12 +441,18 @@ ModelData load_gltf(const std::string& path) {
     return load_with_assimp(path, "glTF 1.0, read with assimp");
   }
 
+  check_input_file(path);
+  std::optional<InputError> refused;  // a buffer or image file read_whole_file refused
   tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{&file_exists, &tinygltf::ExpandFilePath, &read_whole_file,
+                                              &tinygltf::WriteWholeFile, &refused});
+  loader.SetImageLoader(&load_image_data, nullptr);
   tinygltf::Model model;
   std::string error, warning;
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
                          : loader.LoadASCIIFromFile(&model, &error, &warning, path);
   if (!ok) {
+    if (refused) throw *refused;
     if (uses_draco(path)) return load_with_assimp(path, "Draco-compressed, read with assimp");
     throw InputError(path, "", "invalid glTF: " + first_line(error.empty() ? warning : error));
   }
@@ -350,9 +472,12 @@ ModelData load_gltf(const std::string& path) {
   if (model.scenes.empty() && model.nodes.empty()) {
     if (!model.meshes.empty())
       out.warnings.push_back(fmt::format("{}: the file has no nodes; showing its {} meshes untransformed", path, model.meshes.size()));
+    check_instancing(model, {}, true, path);
     for (std::size_t i = 0; i < model.meshes.size(); ++i) walker.loose_mesh(static_cast<int>(i));
   } else {
-    for (int root : root_nodes(model, path, out)) walker.node(root, DMat4(1.0), 0);
+    const std::vector<int> roots = root_nodes(model, path, out);
+    check_instancing(model, roots, false, path);
+    for (int root : roots) walker.node(root, DMat4(1.0), 0);
   }
   return out;
 }

@@ -11,6 +11,9 @@ namespace shadelab {
 
 Scene load_any(const std::string& name_or_path) {
   if (is_builtin_scene(name_or_path)) return make_builtin_scene(name_or_path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(name_or_path, ec))
+    throw InputError(name_or_path, "", "expected a scene or model file, but this is a directory");
 
   std::string ext = std::filesystem::path(name_or_path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

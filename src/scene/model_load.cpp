@@ -10,6 +10,7 @@
 
 #include "scene/model_loaders.hpp"
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/input.hpp"
 
 namespace shadelab {
 namespace detail {
@@ -144,8 +145,7 @@ bool is_model_file(const std::string& path) {
 ModelData load_model(const std::string& path) {
   const std::string ext = detail::lower_extension(path);
   if (!is_model_file(path)) throw InputError(path, "", "expected a model file (.obj, .gltf, .glb, .stl or .ply)");
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", "model file not found");
+  check_input_file(path);  // no such file, a directory, a FIFO, a device: one clear line, the same in every loader
 
   ModelData model;
   if (ext == ".obj") model = detail::load_obj(path);

@@ -9,10 +9,8 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
-#include <regex>
 #include <sstream>
 #include <string_view>
 
@@ -20,6 +18,7 @@
 #include <tiny_obj_loader.h>
 
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/input.hpp"
 #include "scene/model_loaders.hpp"
 #include "scene/obj_fast_parse.hpp"
 #include "shadelab/image/encode.hpp"
@@ -38,11 +37,77 @@ std::vector<std::string> split_lines(const std::string& text) {
   return lines;
 }
 
-// "line N" where tinyobj's message names one, for InputError's `where`.
-std::string line_of(const std::string& message) {
-  static const std::regex kLine(R"(line:? *([0-9]+))");
-  std::smatch m;
-  return std::regex_search(message, m, kLine) ? "line " + m[1].str() : std::string();
+// "line N" where tinyobj's message names one ("... (line 12.)"), for InputError's `where`. A plain scan:
+// the message may quote a file name of any length, and a regular expression would recurse per character.
+std::string line_of(std::string_view message) {
+  for (std::size_t at = message.find("line"); at != std::string_view::npos; at = message.find("line", at + 1)) {
+    std::size_t digits = at + 4;
+    if (digits < message.size() && message[digits] == ':') ++digits;
+    while (digits < message.size() && message[digits] == ' ') ++digits;
+    std::size_t end = digits;
+    while (end < message.size() && end - digits < 12 && std::isdigit(static_cast<unsigned char>(message[end]))) ++end;
+    if (end > digits) return "line " + std::string(message.substr(digits, end - digits));
+  }
+  return {};
+}
+
+// tinyobj's own warnings for faces that name vertices the file does not have: its messages begin so
+// ("Vertex indices out of bounds (line N.)", "Face with invalid vertex index found."); a material file
+// name that happens to contain the same words is not one of them.
+bool is_bad_index_warning(std::string_view w) {
+  for (std::string_view start : {"Vertex indices out of bounds", "Vertex normal indices out of bounds",
+                                 "Vertex texcoord indices out of bounds", "Face with invalid vertex index"})
+    if (w.substr(0, start.size()) == start) return true;
+  return false;
+}
+
+// The .mtl files a model names, read as every input is (regular files only, with a bound): tinyobj's
+// own reader would open a FIFO and wait on it for ever.
+class MaterialFiles : public tinyobj::MaterialReader {
+ public:
+  explicit MaterialFiles(std::filesystem::path folder) : folder_(std::move(folder)) {}
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials, std::map<std::string, int>* ids,
+                  std::string* warning, std::string* error) override {
+    const std::filesystem::path file = folder_ / name;
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) {
+      if (warning) *warning += "Material file [ " + name + " ] not found\n";
+      return false;
+    }
+    std::istringstream text(read_input_file(file.string()));
+    tinyobj::LoadMtl(ids, materials, &text, warning, error);
+    return true;
+  }
+
+ private:
+  std::filesystem::path folder_;
+};
+
+// Triangulating an n-gon costs tinyobj O(n²) or worse: a face with more corners than the budget is
+// refused before parsing, with its line. One pass over the text counting the words of `f` lines.
+void check_face_sizes(const std::string& path, std::string_view text, std::uint64_t max_corners) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    std::size_t end = text.find('\n', i);
+    if (end == std::string_view::npos) end = text.size();
+    std::size_t k = i;
+    while (k < end && (text[k] == ' ' || text[k] == '\t')) ++k;
+    if (k + 1 < end && text[k] == 'f' && (text[k + 1] == ' ' || text[k + 1] == '\t')) {
+      std::uint64_t corners = 0;
+      bool in_word = false;
+      for (std::size_t c = k + 1; c < end; ++c) {
+        const bool blank = text[c] == ' ' || text[c] == '\t' || text[c] == '\r';
+        if (!blank && !in_word) ++corners;
+        in_word = !blank;
+      }
+      if (corners > max_corners)
+        throw InputError(path, "line " + std::to_string(line),
+                         fmt::format("a face with {} corners, over the limit of {} (raise it with --max-polygon-corners)",
+                                     corners, max_corners));
+    }
+    i = end + 1;
+    ++line;
+  }
 }
 
 // The folder the .mtl lies in: tinyobj searches the .obj's folder for the `mtllib` name, which may
@@ -140,31 +205,9 @@ class Welder {
   std::vector<Made> made_;
 };
 
-// The whole file in one read, into memory that is not zero-filled first (9.6 MB for the
-// benchmark torus); empty when it cannot be read: tinyobj then says why.
-struct FileText {
-  std::unique_ptr<char[]> bytes;
-  std::size_t size = 0;
-  std::string_view view() const { return {bytes.get(), size}; }
-};
-
-FileText read_text(const std::string& path) {
-  FileText text;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
-  if (!file || std::fseek(file.get(), 0, SEEK_END) != 0) return text;
-  const long size = std::ftell(file.get());
-  if (size <= 0 || std::fseek(file.get(), 0, SEEK_SET) != 0) return text;
-  text.bytes.reset(new char[static_cast<std::size_t>(size)]);
-  text.size = std::fread(text.bytes.get(), 1, static_cast<std::size_t>(size), file.get());
-  return text;
-}
-
 // tinyobj reads bytes; a UTF-16 file would come out as an empty or garbled model.
-void check_encoding(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char bom[2] = {0, 0};
-  in.read(reinterpret_cast<char*>(bom), 2);
-  if ((bom[0] == 0xFE && bom[1] == 0xFF) || (bom[0] == 0xFF && bom[1] == 0xFE))
+void check_encoding(const std::string& path, std::string_view text) {
+  if (text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') || (text[0] == '\xFF' && text[1] == '\xFE')))
     throw InputError(path, "", "the file is UTF-16 encoded (expected ASCII or UTF-8 text)");
 }
 
@@ -173,43 +216,53 @@ bool has_vertex_colors(const tinyobj::attrib_t& attrib) {
   return std::any_of(attrib.colors.begin(), attrib.colors.end(), [](tinyobj::real_t c) { return c != 1.0f; });
 }
 
+// What tinyobj::LoadObj fills in.
+struct TinyobjResult {
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warning, error;
+};
+
 }  // namespace
 
 namespace detail {
 
 ModelData load_obj(const std::string& path) {
-  check_encoding(path);
+  const std::string file_text = read_input_file(path);
+  const std::string_view text = file_text;
+  check_encoding(path, text);
   // A plain file (one mesh of v/vt/vn/triangle lines) is read on every core; any other by tinyobj.
-  const FileText text = read_text(path);
   tinyobj::attrib_t plain_attrib;
   std::vector<tinyobj::shape_t> plain_shapes(1);
-  const bool plain = parse_plain_obj(text.view(), 0, plain_attrib, plain_shapes.front());
-  tinyobj::ObjReader reader;
+  const bool plain = parse_plain_obj(text, 0, plain_attrib, plain_shapes.front());
+  TinyobjResult reader;
   ModelData model;
   if (!plain) {
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = true;
-    config.mtl_search_path = fs::path(path).parent_path().string();
-    if (config.mtl_search_path.empty()) config.mtl_search_path = ".";
-    if (!reader.ParseFromFile(path, config)) {
-      const std::vector<std::string> errors = split_lines(reader.Error());
+    check_face_sizes(path, text, input_limits().polygon_corners);
+    fs::path folder = fs::path(path).parent_path();
+    if (folder.empty()) folder = ".";
+    MaterialFiles material_files(folder);
+    std::istringstream stream(file_text);
+    if (!tinyobj::LoadObj(&reader.attrib, &reader.shapes, &reader.materials, &reader.warning, &reader.error, &stream,
+                          &material_files, /*triangulate=*/true, /*default_vcols_fallback=*/true)) {
+      const std::vector<std::string> errors = split_lines(reader.error);
       const std::string what = errors.empty() ? "cannot parse the file" : errors.front();
       throw InputError(path, line_of(what), "invalid OBJ: " + what);
     }
 
     // tinyobj drops faces with indices out of range and only warns: for us that is a broken file.
-    for (const std::string& w : split_lines(reader.Warning()))
-      if (w.find("out of bounds") != std::string::npos || w.find("invalid vertex index") != std::string::npos)
+    for (const std::string& w : split_lines(reader.warning))
+      if (is_bad_index_warning(w))
         throw InputError(path, line_of(w), "a face refers to a vertex that does not exist (expected valid indices)");
 
     // A missing or broken .mtl does not stop a model: tinyobj reports it and uses no material.
-    for (const std::string& w : split_lines(reader.Warning())) model.warnings.push_back(fmt::format("{}: {}", path, w));
-    for (const std::string& e : split_lines(reader.Error())) model.warnings.push_back(fmt::format("{}: {}", path, e));
+    for (const std::string& w : split_lines(reader.warning)) model.warnings.push_back(fmt::format("{}: {}", path, w));
+    for (const std::string& e : split_lines(reader.error)) model.warnings.push_back(fmt::format("{}: {}", path, e));
 
-    if (!reader.GetMaterials().empty()) {
-      const fs::path folder = mtl_folder(path, text.view());
-      for (const tinyobj::material_t& m : reader.GetMaterials()) {
+    if (!reader.materials.empty()) {
+      const fs::path folder = mtl_folder(path, text);
+      for (const tinyobj::material_t& m : reader.materials) {
         model.materials.push_back(convert_material(m, folder, model.warnings));
         for (const std::string* map : {&model.materials.back().front.diffuse_map, &model.materials.back().front.bump_map,
                                        &model.materials.back().front.normal_map})
@@ -219,8 +272,8 @@ ModelData load_obj(const std::string& path) {
     }
   }
 
-  const tinyobj::attrib_t& attrib = plain ? plain_attrib : reader.GetAttrib();
-  const std::vector<tinyobj::shape_t>& shapes = plain ? plain_shapes : reader.GetShapes();
+  const tinyobj::attrib_t& attrib = plain ? plain_attrib : reader.attrib;
+  const std::vector<tinyobj::shape_t>& shapes = plain ? plain_shapes : reader.shapes;
   const int position_count = static_cast<int>(attrib.vertices.size() / 3);
   const int normal_count = static_cast<int>(attrib.normals.size() / 3);
   const int uv_count = static_cast<int>(attrib.texcoords.size() / 2);

@@ -1,12 +1,12 @@
 // src/scene/scene_json.cpp — JSON scene files (SCENE_FORMAT.md): the document, camera, settings and
 // materials. Lights and objects live in scene_json_lights.cpp and scene_json_objects.cpp.
 #include <array>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "scene_json_sections.hpp"
+#include "shadelab/core/input.hpp"
 #include "shadelab/scene/load.hpp"
 
 namespace shadelab {
@@ -158,13 +158,6 @@ Scene parse_scene_json(const std::string& text, const std::string& path) {
   return scene;
 }
 
-Scene load_scene_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the scene file (expected a readable .json file)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read the scene file");
-  return parse_scene_json(text.str(), path);
-}
+Scene load_scene_file(const std::string& path) { return parse_scene_json(read_input_file(path), path); }
 
 }  // namespace shadelab

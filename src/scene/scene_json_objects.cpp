@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "scene_json_sections.hpp"
+#include "shadelab/core/input.hpp"
 #include "shadelab/core/transform.hpp"
 #include "shadelab/scene/load.hpp"
 #include "shadelab/scene/primitives.hpp"
@@ -30,27 +31,44 @@ Vec2 parse_positive_pair(const JsonNode& node) {
   return v;
 }
 
-Mesh parse_primitive(const JsonNode& node) {
+// Adds `triangles` to the scene's count and checks the budget, before the mesh is made.
+void count_triangles(SceneParse& parse, const JsonNode& node, std::uint64_t triangles) {
+  parse.triangles += triangles;
+  if (parse.triangles > input_limits().triangles)
+    node.fail(fmt::format("the scene's objects need {} triangles so far, over the limit of {} (raise it with --max-triangles)",
+                          parse.triangles, input_limits().triangles));
+}
+
+// A U × V grid of quads: at most 2·U·V triangles (a sphere's pole rows have one each).
+std::uint64_t grid_triangles(const std::array<int, 2>& seg) {
+  return 2 * static_cast<std::uint64_t>(seg[0]) * static_cast<std::uint64_t>(seg[1]);
+}
+
+Mesh parse_primitive(const JsonNode& node, SceneParse& parse) {
   const std::string kind = node.at("primitive").one_of({"sphere", "plane", "cube", "torus"});
   if (kind == "sphere") {
     node.expect_object({"primitive", "material", "transform", "radius", "segments"}, "a sphere");
     const float radius = node.has("radius") ? node.at("radius").positive() : 1.0f;
     const auto seg = node.has("segments") ? parse_segments(node.at("segments"), 3, 2) : std::array<int, 2>{32, 16};
+    count_triangles(parse, node, grid_triangles(seg));
     return make_sphere(radius, seg[0], seg[1]);
   }
   if (kind == "plane") {
     node.expect_object({"primitive", "material", "transform", "size", "segments"}, "a plane");
     const Vec2 size = node.has("size") ? parse_positive_pair(node.at("size")) : Vec2(2.0f);
     const auto seg = node.has("segments") ? parse_segments(node.at("segments"), 1, 1) : std::array<int, 2>{1, 1};
+    count_triangles(parse, node, grid_triangles(seg));
     return make_plane(size, seg[0], seg[1]);
   }
   if (kind == "cube") {
     node.expect_object({"primitive", "material", "transform", "size"}, "a cube");
+    count_triangles(parse, node, 12);
     return make_cube(node.has("size") ? node.at("size").positive() : 2.0f);
   }
   node.expect_object({"primitive", "material", "transform", "radii", "segments"}, "a torus");
   const Vec2 radii = node.has("radii") ? parse_positive_pair(node.at("radii")) : Vec2(1.0f, 0.4f);
   const auto seg = node.has("segments") ? parse_segments(node.at("segments"), 3, 3) : std::array<int, 2>{64, 32};
+  count_triangles(parse, node, grid_triangles(seg));
   return make_torus(radii.x, radii.y, seg[0], seg[1]);
 }
 
@@ -143,7 +161,7 @@ void parse_objects(const JsonNode& node, SceneParse& parse) {
     if (auto v = object.find("transform")) transform = parse_transform(*v);
 
     if (is_primitive) {
-      Mesh mesh = parse_primitive(object);
+      Mesh mesh = parse_primitive(object, parse);
       parse.scene.objects.push_back(
           Object{static_cast<std::uint32_t>(parse.scene.meshes.size()), material ? *material : default_material(parse), transform});
       parse.scene.meshes.push_back(std::move(mesh));
@@ -155,6 +173,9 @@ void parse_objects(const JsonNode& node, SceneParse& parse) {
     std::optional<UpAxis> up;
     if (auto v = object.find("up")) up = up_axis_named(v->one_of({"y", "z"}));
     transform = transform * up_axis_turn(up.value_or(model.z_up ? UpAxis::z : UpAxis::y));
+    std::uint64_t placed = 0;
+    for (std::uint32_t m : model.meshes) placed += parse.scene.meshes[m].triangle_count();
+    count_triangles(parse, object, placed);
     for (std::size_t i = 0; i < model.meshes.size(); ++i)
       parse.scene.objects.push_back(Object{model.meshes[i], material ? *material : model.materials[i], transform});
   }

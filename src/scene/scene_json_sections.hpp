@@ -30,6 +30,7 @@ struct SceneParse {
     bool z_up = false;                     // the file's own up axis is +Z (ModelData::z_up)
   };
   std::map<std::string, LoadedModel> models;
+  std::uint64_t triangles = 0;  // of every object so far, as placed: checked against the budget as each is added
 };
 
 // A path as written in the file, made absolute against the scene file's folder.

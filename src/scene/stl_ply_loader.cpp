@@ -23,6 +23,7 @@
 
 #include "scene/model_loaders.hpp"
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/input.hpp"
 #include "shadelab/core/transform.hpp"
 #include "shadelab/image/encode.hpp"
 
@@ -75,7 +76,8 @@ void check_ply(const std::string& path) {
   bool ended = false;
   auto close_element = [&](std::uint64_t bytes_each) { minimum += element_count * bytes_each; };
   std::uint64_t bytes_each = 0;
-  for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
+  // Any number of header lines (comments included) up to the file's own size, which bounds the loop.
+  for (int n = 0; header_bytes <= size && std::getline(in, line); ++n) {
     header_bytes += line.size() + 1;
     std::istringstream words(line);
     std::string keyword;
@@ -238,6 +240,7 @@ ModelData load_with_assimp(const std::string& path, const std::string& why) {
   const std::string ext = lower_extension(path);
   const bool stl = ext == ".stl", ply = ext == ".ply";
   out.z_up = stl;
+  check_input_file(path);  // assimp opens the file itself: a FIFO or a device would block or never end
   if (stl) check_stl(path, out);
   if (ply) check_ply(path);
   if (!why.empty()) out.warnings.push_back(fmt::format("{}: {}", path, why));

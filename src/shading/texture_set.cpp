@@ -4,10 +4,12 @@
 // Must not touch: sampling (texture.cpp), file formats (the image module's read_image).
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <map>
 #include <utility>
 
 #include "shadelab/core/error.hpp"
+#include "shadelab/core/input.hpp"
 #include "shadelab/image/io.hpp"
 #include "shadelab/shading/texture.hpp"
 
@@ -30,11 +32,28 @@ struct Loader {
   const TextureOptions& options;
   TextureSet& set;
   std::map<std::pair<std::string, TextureEncoding>, const Texture*> loaded;
+  std::uint64_t decoded_bytes = 0;  // of every texture so far, as stored (12 bytes a pixel)
+
+  // One file under many names (links, "./a.png" and "a.png") is decoded once: its key is the path with
+  // links resolved.
+  static std::string file_key(const std::string& path) {
+    if (path.starts_with(kEmbeddedPrefix)) return path;
+    std::error_code ec;
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+    return ec ? path : resolved.string();
+  }
+
+  void count(const std::string& path, const Image& image) {
+    decoded_bytes += image.pixels.size() * sizeof(Vec3);
+    check_budget(path, "the scene's textures (decoded, in bytes)", decoded_bytes, input_limits().texture_bytes,
+                 "--max-texture-bytes");
+  }
 
   // The texture for one map of material `m` (`key` names the map in messages); null when it is dropped.
   const Texture* get(const std::string& path, TextureEncoding encoding, const Material& m, const char* key) {
     if (path.empty()) return nullptr;
-    const auto found = loaded.find({path, encoding});
+    const std::string file = file_key(path);
+    const auto found = loaded.find({file, encoding});
     if (found != loaded.end()) return found->second;
     const Texture* texture = nullptr;
     if (path.starts_with(kEmbeddedPrefix)) {
@@ -45,6 +64,7 @@ struct Loader {
       const std::span<const Image> images = options.embedded.empty() ? std::span<const Image>(scene.images)
                                                                       : options.embedded;
       if (error == std::errc() && end == number.data() + number.size() && index < images.size()) {
+        count(path, images[index]);
         set.textures.push_back(Texture::from_image(images[index], encoding));
         texture = &set.textures.back();
       } else {
@@ -61,11 +81,12 @@ struct Loader {
         throw InputError(path, "material \"" + m.name + "\" " + key,
                          "cannot read the texture: " + (e.message().empty() ? std::string(e.what()) : e.message()));
       }
+      count(path, image);
       const TextureEncoding stored = is_float_file(path) ? TextureEncoding::linear : encoding;
       set.textures.push_back(Texture::from_image(image, stored));
       texture = &set.textures.back();
     }
-    loaded[{path, encoding}] = texture;
+    loaded[{file, encoding}] = texture;
     return texture;
   }
 

@@ -237,7 +237,7 @@ TEST(LoadAny, BuiltinSceneFileModelOrAClearError) {
                                        "expected a scene file (.json), a model file (.obj, .gltf, .glb, .stl, .ply) or one of the built-in scenes: "
                                        "showcase, cornell, spheres"));
   EXPECT_TRUE(test::throws_input_error([] { load_any("model.fbx"); }, "", "expected a scene file"));
-  EXPECT_TRUE(test::throws_input_error([] { load_any("model.ply"); }, "", "model file not found"));
+  EXPECT_TRUE(test::throws_input_error([] { load_any("model.ply"); }, "", "no such file"));
 }
 
 }  // namespace

@@ -123,9 +123,9 @@ TEST(ObjLoader, FileWithoutTrianglesIsAnError) {
 }
 
 TEST(ObjLoader, MissingFileAndOtherFormats) {
-  EXPECT_TRUE(test::throws_input_error([] { load_model(model("nope.obj")); }, "", "not found"));
-  EXPECT_TRUE(test::throws_input_error([] { load_model("x.glb"); }, "", "model file not found"));
-  EXPECT_TRUE(test::throws_input_error([] { load_model("x.stl"); }, "", "model file not found"));
+  EXPECT_TRUE(test::throws_input_error([] { load_model(model("nope.obj")); }, "", "no such file"));
+  EXPECT_TRUE(test::throws_input_error([] { load_model("x.glb"); }, "", "no such file"));
+  EXPECT_TRUE(test::throws_input_error([] { load_model("x.stl"); }, "", "no such file"));
   EXPECT_TRUE(test::throws_input_error([] { load_model("x.fbx"); }, "", "expected a model file"));
 }
 

@@ -161,7 +161,7 @@ TEST(SceneJsonErrors, SyntaxErrorGivesLineAndColumn) {
 }
 
 TEST(SceneJsonErrors, MissingSceneFile) {
-  EXPECT_TRUE(test::throws_input_error([] { load_scene_file("/nonexistent/scene.json"); }, "", "cannot open the scene file"));
+  EXPECT_TRUE(test::throws_input_error([] { load_scene_file("/nonexistent/scene.json"); }, "", "no such file"));
 }
 
 }  // namespace

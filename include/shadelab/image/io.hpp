@@ -6,6 +6,7 @@
 // which is renamed over it only when complete. Failures throw InputError with the path.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "shadelab/image/encode.hpp"
@@ -31,6 +32,10 @@ OutputEncoding write_image(const std::string& path, const Image& linear, const E
 // Reads a .png/.jpg (8- or 16-bit, values as stored, divided to [0,1], no transfer curve undone),
 // .ppm, or .pfm file. Throws InputError on failure.
 Image read_image(const std::string& path);
+
+// The width and height an encoded image (PNG, JPEG, ...) declares in its header, read without decoding
+// anything; false where the bytes are not an image stb_image knows.
+bool encoded_image_size(const unsigned char* bytes, std::size_t size, int& width, int& height);
 
 // Writes `bytes` to `path` atomically (temporary file + rename). Throws InputError on failure.
 void write_file_atomically(const std::string& path, const std::string& bytes);
