@@ -241,6 +241,7 @@ int render_command(const RenderOptions& options) {
   if (!options.quiet)
     for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
   const OutputEncoding encoding = encoding_for(image_format_for(options.output), settings.output);
+  const std::optional<TermsOverlayPlan> plan = plan_terms_overlay(options.terms, scene, settings, options.output);
   std::string extra;
   bool stopped = false, over_time = false;
   if (settings.backend == Backend::path) {
@@ -250,7 +251,9 @@ int render_command(const RenderOptions& options) {
                         over_time ? " (the --max-seconds budget)" : "", stats.samples_per_second / 1e6);
     stopped = stats.stopped && !over_time;
   } else {
-    write_image(options.output, render(scene, settings), encode_settings(settings));
+    Image picture = render(scene, settings);
+    if (plan) picture = write_terms_and_overlay(*plan, scene, settings, std::move(picture), options.quiet || options.json);
+    write_image(options.output, picture, encode_settings(settings));
     if (settings.samples > 1) extra = fmt::format(", {} samples per pixel", settings.samples);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -18,6 +18,7 @@
 #include "shadelab/scene/framing.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "shadelab/scene/settings.hpp"
+#include "cli/terms_overlay_options.hpp"
 
 namespace shadelab::cli {
 
@@ -61,6 +62,7 @@ struct RenderOptions {
   std::optional<double> max_seconds;  // the path tracer stops (a valid picture) after this long
   bool quiet = false;
   bool json = false;  // one JSON object on stdout instead of the "wrote" line
+  TermsOverlayOptions terms;  // --output-terms, --aov, --overlay (terms_overlay_options.hpp)
 };
 int render_command(const RenderOptions& options);
 

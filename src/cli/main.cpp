@@ -125,6 +125,12 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--camera-from-file", render.view.camera_from_file,
                        "look through the model file's first camera (glTF) instead of framing it");
   add_settings_flags(*render_cmd, render.settings);
+  optional_option(*render_cmd, "--output-terms", render.terms.terms_dir,
+                  "also write each term (ambient, diffuse, specular, emission, each light, normal, depth, uv) as DIR/NAME.pfm and .png");
+  optional_option(*render_cmd, "--aov", render.terms.aov,
+                  "write these terms beside -o (or into --output-terms DIR): ambient,diffuse,specular,emission,normal,depth,uv,lights=K,...");
+  optional_option(*render_cmd, "--overlay", render.terms.overlay,
+                  "draw on the picture: wireframe,vertices,normals,lights,light-vectors=X,Y");
 
   shadelab::cli::SheetOptions sheet;
   CLI::App* sheet_cmd = app.add_subcommand("sheet", "render a labelled grid: lighting models x shading models");
