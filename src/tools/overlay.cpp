@@ -174,15 +174,30 @@ void draw_wireframe(Image& image, const Scene& scene, const Projector& camera, c
   }
 }
 
+// Dots of radius 1.5 pixels, smaller (down to 0.6) on a mesh whose edges are short on the screen, so that
+// a fine mesh's dots stay apart: a quarter of its mean projected edge.
 void draw_vertices(Image& image, const Scene& scene, const Projector& camera, const DepthTest& test) {
-  for (const Object& object : scene.objects)
-    for (const Vec3& position : scene.meshes[object.mesh].positions) {
-      const auto at = camera.point(transform_point(object.transform, position));
+  for (const Object& object : scene.objects) {
+    const Mesh& mesh = scene.meshes[object.mesh];
+    std::vector<std::optional<std::pair<Vec2, float>>> projected;
+    projected.reserve(mesh.positions.size());
+    for (const Vec3& position : mesh.positions) projected.push_back(camera.point(transform_point(object.transform, position)));
+    double edges = 0.0;
+    std::size_t counted = 0;
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const auto& a = projected[mesh.indices[3 * t + k]];
+        const auto& b = projected[mesh.indices[3 * t + (k + 1) % 3]];
+        if (a && b) edges += glm::length(a->first - b->first), ++counted;
+      }
+    const float radius = counted ? std::clamp(static_cast<float>(0.25 * edges / counted), 0.6f, 1.5f) : 1.5f;
+    for (const auto& at : projected) {
       if (!at) continue;
       const int x = static_cast<int>(std::floor(at->first.x)), y = static_cast<int>(std::floor(at->first.y));
       if (x < 0 || y < 0 || x >= image.width || y >= image.height || !test.visible(x, y, at->second)) continue;
-      draw_dot(image, at->first, overlay_colour::vertex);
+      draw_dot(image, at->first, overlay_colour::vertex, radius);
     }
+  }
 }
 
 // Whiskers as long as 0.6 of the mesh's mean edge, at most 4% of the scene's diagonal.
