@@ -22,3 +22,12 @@ thumb=(--width 256 --height 192 --samples 16 --background 0.2 0.2 0.22 -q)
 "$bin" render "$models/glTF/CesiumMilkTruck/CesiumMilkTruck.gltf" "${thumb[@]}" -o "$thumbs/CesiumMilkTruck-gltf.png"
 "$bin" render "$models/PLY/Wuson.ply" "${thumb[@]}" --azimuth 215 -o "$thumbs/Wuson-ply.png"
 "$bin" render "$models/STL/Spider_binary.stl" "${thumb[@]}" --azimuth 215 --elevation 30 -o "$thumbs/Spider-stl.png"
+# Where shading is computed: the coarse sphere of examples/scenes/gouraud-lesson.json under Gouraud with its
+# wireframe and the vertices it is lit at, beside Phong with the vectors of one pixel (side_by_side.py).
+lesson="$root/examples/scenes/gouraud-lesson.json"
+tmp=$(mktemp -d)
+"$bin" render "$lesson" --width 320 --height 240 --samples 4 -q -o "$tmp/gouraud.pfm" --overlay wireframe,vertices,lights
+"$bin" render "$lesson" --width 320 --height 240 --samples 4 -q --shading phong -o "$tmp/phong.pfm" \
+  --overlay lights,light-vectors=92,120
+python3 "$root/scripts/side_by_side.py" "$out/gouraud-overlay.png" "$tmp/gouraud.pfm" "$tmp/phong.pfm"
+rm -r "$tmp"

@@ -33,11 +33,20 @@ std::optional<int> whole_number(std::string_view s) {
   return v;
 }
 
-// Blends `colour` over pixel (x, y) by `coverage`.
+// Blends `colour` over pixel (x, y) by `coverage` ("over"; with coverage in alpha, whose colours are not
+// premultiplied, the result's alpha is a + (1 − a)·c and its colour the blend weighted by each part's).
 void blend(Image& image, int x, int y, Vec3 colour, float coverage) {
   if (coverage <= 0.0f) return;
+  coverage = std::min(coverage, 1.0f);
   Vec3& p = image.at(x, y);
-  p += (colour - p) * std::min(coverage, 1.0f);
+  if (!image.has_alpha()) {
+    p += (colour - p) * coverage;
+    return;
+  }
+  float& a = image.alpha[image.index(x, y)];
+  const float out = a + (1.0f - a) * coverage;
+  p = (p * a * (1.0f - coverage) + colour * coverage) / out;
+  a = out;
 }
 
 // ---- the camera, from world space to the window ---------------------------------------------------
@@ -174,7 +183,7 @@ void draw_wireframe(Image& image, const Scene& scene, const Projector& camera, c
   }
 }
 
-// Dots of radius 1.5 pixels, smaller (down to 0.6) on a mesh whose edges are short on the screen, so that
+// Dots of radius 2.5 pixels, smaller (down to 0.6) on a mesh whose edges are short on the screen, so that
 // a fine mesh's dots stay apart: a quarter of its mean projected edge.
 void draw_vertices(Image& image, const Scene& scene, const Projector& camera, const DepthTest& test) {
   for (const Object& object : scene.objects) {
@@ -190,7 +199,7 @@ void draw_vertices(Image& image, const Scene& scene, const Projector& camera, co
         const auto& b = projected[mesh.indices[3 * t + (k + 1) % 3]];
         if (a && b) edges += glm::length(a->first - b->first), ++counted;
       }
-    const float radius = counted ? std::clamp(static_cast<float>(0.25 * edges / counted), 0.6f, 1.5f) : 1.5f;
+    const float radius = counted ? std::clamp(static_cast<float>(0.25 * edges / counted), 0.6f, 2.5f) : 2.5f;
     for (const auto& at : projected) {
       if (!at) continue;
       const int x = static_cast<int>(std::floor(at->first.x)), y = static_cast<int>(std::floor(at->first.y));

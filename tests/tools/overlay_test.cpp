@@ -87,8 +87,8 @@ TEST(Overlay, VerticesAreDots) {
   EXPECT_EQ(image.at(2, 2), overlay_colour::vertex);
   EXPECT_EQ(image.at(12, 2), overlay_colour::vertex);
   EXPECT_EQ(image.at(2, 12), overlay_colour::vertex);
-  EXPECT_EQ(image.at(3, 2), overlay_colour::vertex) << "a dot of radius 1.5";
-  EXPECT_EQ(image.at(5, 2), kPicture);
+  EXPECT_EQ(image.at(3, 2), overlay_colour::vertex) << "a dot of radius 2.5";
+  EXPECT_EQ(image.at(6, 2), kPicture);
   EXPECT_EQ(image.at(7, 7), kPicture);
 }
 
