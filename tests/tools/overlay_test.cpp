@@ -69,6 +69,11 @@ TEST(Overlay, WireframeEdgesLandOnTheirPixels) {
   EXPECT_NEAR(glm::length(line.at(3, 1) - half), 0.0f, 1e-6f);
   EXPECT_NEAR(glm::length(line.at(3, 2) - half), 0.0f, 1e-6f);
   EXPECT_EQ(line.at(3, 0), kPicture);
+  // Over a transparent pixel (coverage 0) a line makes the pixel as opaque as the line covers it.
+  line.alpha.assign(line.pixels.size(), 0.0f);
+  draw_line(line, Vec2(0.5f, 0.5f), Vec2(7.5f, 0.5f), overlay_colour::wireframe);
+  EXPECT_EQ(line.alpha[line.index(3, 0)], 1.0f);
+  EXPECT_EQ(line.at(3, 0), overlay_colour::wireframe);
 }
 
 TEST(Overlay, HiddenEdgesAreNotDrawn) {
