@@ -112,11 +112,11 @@ struct Projector {
 
 struct DepthTest {
   const GeometryBuffers& buffers;
-  // Visible where no farther than the farthest surface of the 3 × 3 neighbourhood (by 10^-3).
-  bool visible(int x, int y, float depth) const {
+  // Visible where no farther than the farthest surface of the (2·reach + 1)² neighbourhood (by 10^-3).
+  bool visible(int x, int y, float depth, int reach = 1) const {
     float farthest = 0.0f;
-    for (int j = std::max(0, y - 1); j <= std::min(buffers.height - 1, y + 1); ++j)
-      for (int i = std::max(0, x - 1); i <= std::min(buffers.width - 1, x + 1); ++i)
+    for (int j = std::max(0, y - reach); j <= std::min(buffers.height - 1, y + reach); ++j)
+      for (int i = std::max(0, x - reach); i <= std::min(buffers.width - 1, x + reach); ++i)
         farthest = std::max(farthest, buffers.depth[static_cast<std::size_t>(j) * buffers.width + i]);
     return depth <= farthest * (1.0f + 1e-3f) + 1e-6f;
   }
@@ -203,7 +203,7 @@ void draw_vertices(Image& image, const Scene& scene, const Projector& camera, co
     for (const auto& at : projected) {
       if (!at) continue;
       const int x = static_cast<int>(std::floor(at->first.x)), y = static_cast<int>(std::floor(at->first.y));
-      if (x < 0 || y < 0 || x >= image.width || y >= image.height || !test.visible(x, y, at->second)) continue;
+      if (x < 0 || y < 0 || x >= image.width || y >= image.height || !test.visible(x, y, at->second, 0)) continue;
       draw_dot(image, at->first, overlay_colour::vertex, radius);
     }
   }

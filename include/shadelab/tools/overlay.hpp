@@ -8,10 +8,11 @@
 // clamped to [0,1], and the colour is blended over the render by that coverage.
 //
 // Hidden parts: edges, dots and whiskers are depth-tested against the eye depth the camera ray through
-// each pixel centre sees (render_geometry_buffers, terms.hpp); a point counts as visible when it is no
-// farther than the farthest surface of its 3 × 3 pixel neighbourhood (by a relative 10^-3), so edges
-// lying on the surface and silhouettes stay drawn. Hidden ones are not drawn. Light markers, cones and
-// the pixel's arrows are drawn over everything (they are not surfaces).
+// each pixel centre sees (render_geometry_buffers, terms.hpp); a point of an edge or whisker counts as
+// visible when it is no farther than the farthest surface of its 3 × 3 pixel neighbourhood (by a
+// relative 10^-3), so edges lying on the surface and silhouettes stay drawn; a vertex, than the surface
+// its own pixel sees. Hidden ones are not drawn. Light markers, cones and the pixel's arrows are drawn
+// over everything (they are not surfaces).
 #pragma once
 
 #include <optional>
