@@ -46,6 +46,22 @@ std::string absolute(const std::string& path) {
 void check_output_path(const std::string& output) {
   if (output.empty()) throw InputError({}, "-o", "an output file is required (e.g. -o picture.png)");
   image_format_for(output);  // fail on an unknown extension before spending time on a render
+  require_replaceable_file(output);  // never a device, a FIFO or a directory
+}
+
+// The output must not be one of the run's inputs (the scene file, a model file, a texture), however it
+// is named (links, "./"): writing it would destroy what the picture was made from.
+void check_output_is_not_an_input(const std::string& output, const Scene& scene) {
+  std::vector<std::string> inputs = scene.sources;
+  for (const Material& m : scene.materials)
+    for (const SurfaceMaterial* side : {&m.front, &m.back})
+      for (const std::string* map : {&side->diffuse_map, &side->bump_map, &side->normal_map})
+        if (!map->empty()) inputs.push_back(*map);
+  for (const std::string& input : inputs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(output, input, ec))
+      throw InputError(output, "-o", "is one of this render's inputs (" + input + "); refusing to overwrite it");
+  }
 }
 
 // Coverage needs a format with an alpha channel.
@@ -232,6 +248,7 @@ int render_command(const RenderOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Scene scene = load_viewed_scene(options.scene, options.view, options.settings);
   validate_scene(scene);
+  check_output_is_not_an_input(options.output, scene);
   RenderSettings settings = scene.settings;
   apply_overrides(options.settings, settings);
   check_output_alpha(settings, options.output);

@@ -2,12 +2,14 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "shadelab/core/error.hpp"
 #include "shadelab/core/input.hpp"
+#include "shadelab/image/io.hpp"
 #include "shadelab/scene/settings.hpp"
 
 namespace {
@@ -109,9 +111,21 @@ void add_limit_flags(CLI::App& app, shadelab::InputLimits& limits) {
   budget("--max-polygon-corners", limits.polygon_corners, "refuse OBJ faces with more corners than this");
 }
 
+// SIGTERM and SIGINT end the process as they would, after removing any named temporary file a write
+// had open (where the file system has no O_TMPFILE, see image/io.hpp).
+extern "C" void on_terminating_signal(int signal_number) {
+  shadelab::remove_temporary_files_from_signal_handler();
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past `ulimit -f` a write fails with EFBIG (reported as one line) instead of the process being killed.
+  std::signal(SIGXFSZ, SIG_IGN);
+  std::signal(SIGTERM, on_terminating_signal);
+  std::signal(SIGINT, on_terminating_signal);
   CLI::App app{"shadelab — lighting and shading, every formula visible.\n"
                "Renders scene files, model files and built-in scenes with the classic local-illumination models."};
   app.set_version_flag("--version", std::string("shadelab ") + SHADELAB_VERSION);

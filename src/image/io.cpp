@@ -25,6 +25,8 @@
 #include <system_error>
 #include <vector>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <libdeflate.h>
@@ -555,43 +557,125 @@ Image read_image(const std::string& path) {
   return decode_with_stb(path, bytes);
 }
 
+namespace {
+
+// The named temporary files being written right now (where O_TMPFILE is not available), so that a
+// signal handler can remove them: fixed slots of fixed size, read without locks or allocation.
+constexpr int kTemporarySlots = 16;
+constexpr std::size_t kTemporaryPathMax = 4096;
+std::atomic<bool> temporary_used[kTemporarySlots];
+char temporary_paths[kTemporarySlots][kTemporaryPathMax];
+
+int claim_temporary_slot(const std::string& path) {
+  if (path.size() >= kTemporaryPathMax) return -1;
+  for (int i = 0; i < kTemporarySlots; ++i) {
+    bool expected = false;
+    if (temporary_used[i].compare_exchange_strong(expected, true)) {
+      std::memcpy(temporary_paths[i], path.c_str(), path.size() + 1);
+      return i;
+    }
+  }
+  return -1;
+}
+void release_temporary_slot(int slot) {
+  if (slot >= 0) temporary_used[slot].store(false);
+}
+
+[[noreturn]] void write_failed(const std::string& path, int error) {
+  if (error == EFBIG) fail(path, "cannot write: the file would exceed the size limit (ulimit -f) or the file system's");
+  if (error == ENOSPC) fail(path, "cannot write: no space left on the device");
+  fail(path, std::string("cannot write: ") + std::strerror(error));
+}
+
+// Writes all of `bytes` to `fd`; 0 or the errno of the failure.
+int write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    done += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+// A short name beside the target (the target's own name may already be as long as a name can be).
+std::string short_temporary_name() {
+  return ".shadelab-" + std::to_string(::getpid()) + "-" + std::to_string(temporary_counter.fetch_add(1)) + ".tmp";
+}
+
+}  // namespace
+
+void remove_temporary_files_from_signal_handler() {
+  for (int i = 0; i < kTemporarySlots; ++i)
+    if (temporary_used[i].load()) ::unlink(temporary_paths[i]);
+}
+
+void require_replaceable_file(const std::string& path) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) == 0 && !S_ISREG(status.st_mode))
+    fail(path, std::string("cannot write: the path exists and is not a regular file (") +
+                   (S_ISDIR(status.st_mode) ? "a directory" : S_ISCHR(status.st_mode) || S_ISBLK(status.st_mode) ? "a device"
+                                                           : S_ISFIFO(status.st_mode) ? "a FIFO" : "a special file") +
+                   "); refusing to replace it");
+}
+
 void write_file_atomically(const std::string& path, const std::string& bytes) {
   const fs::path target(path);
   if (path.empty() || !target.has_filename()) fail(path, "cannot write: not a file name");
+  require_replaceable_file(path);
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  // A hidden name beside the target: rename() is atomic only within one file system.
-  // (Built by appending: GCC 12's -Wrestrict misfires on "literal" + std::string&&.)
-  std::string temporary_name = ".";
-  temporary_name += target.filename().string();
-  temporary_name += ".tmp-";
-  temporary_name += std::to_string(::getpid());
-  temporary_name += '-';
-  temporary_name += std::to_string(temporary_counter.fetch_add(1));
-  const fs::path temporary = folder / temporary_name;
-
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file) {
-    const int error = errno;
-    std::error_code ec;
-    if (!fs::is_directory(folder, ec))
-      fail(path, "cannot write: the folder '" + folder.string() + "' does not exist");
-    fail(path, std::string("cannot write: ") + std::strerror(error));
-  }
-  const std::size_t written = std::fwrite(bytes.data(), 1, bytes.size(), file);
-  const int write_error = written == bytes.size() ? 0 : errno;
-  const bool closed = std::fclose(file) == 0;
-  const int close_error = closed ? 0 : errno;
   std::error_code ec;
-  if (written != bytes.size() || !closed) {
-    fs::remove(temporary, ec);
-    fail(path, std::string("cannot write: ") + std::strerror(write_error ? write_error : close_error));
+  if (!fs::is_directory(folder, ec)) fail(path, "cannot write: the folder '" + folder.string() + "' does not exist");
+
+  // First choice: an unnamed file in the target's folder (O_TMPFILE), given a name only once complete, so
+  // that nothing is left behind even by SIGKILL. It is linked under a short temporary name and renamed
+  // over the target (linkat cannot replace a name): a kill in that instant leaves the short name only.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  int fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666 & ~mask);
+  const fs::path temporary = folder / short_temporary_name();
+  int slot = -1;
+  if (fd >= 0) {
+    if (const int error = write_all(fd, bytes)) {
+      ::close(fd);
+      write_failed(path, error);
+    }
+    const std::string self = "/proc/self/fd/" + std::to_string(fd);
+    slot = claim_temporary_slot(temporary.string());
+    const bool linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW) == 0;
+    const int link_error = errno;
+    ::close(fd);
+    if (!linked) {
+      release_temporary_slot(slot);
+      write_failed(path, link_error);
+    }
+  } else {
+    // File systems without O_TMPFILE: a named temporary file, removed on failure and by the CLI's
+    // SIGTERM/SIGINT handler (remove_temporary_files_from_signal_handler).
+    slot = claim_temporary_slot(temporary.string());
+    fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) {
+      const int error = errno;
+      release_temporary_slot(slot);
+      write_failed(path, error);
+    }
+    const int error = write_all(fd, bytes);
+    const bool closed = ::close(fd) == 0;
+    if (error != 0 || !closed) {
+      const int cause = error != 0 ? error : errno;
+      ::unlink(temporary.c_str());
+      release_temporary_slot(slot);
+      write_failed(path, cause);
+    }
   }
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    fail(path, "cannot write: " + ec.message());
+  if (::rename(temporary.c_str(), target.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    release_temporary_slot(slot);
+    write_failed(path, error);
   }
+  release_temporary_slot(slot);
 }
 
 }  // namespace shadelab

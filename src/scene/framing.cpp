@@ -322,6 +322,7 @@ Scene scene_from_model(const std::string& path, const ModelFraming& framing) {
     throw InputError(path, "", "the file has no camera (--camera-from-file needs a glTF camera)");
   Scene scene;
   scene.name = path;
+  scene.sources.push_back(path);
   scene.warnings = std::move(model.warnings);
   adopt_model_materials(scene, model, path);
   scene.settings.two_sided = model.two_sided;

@@ -158,6 +158,10 @@ Scene parse_scene_json(const std::string& text, const std::string& path) {
   return scene;
 }
 
-Scene load_scene_file(const std::string& path) { return parse_scene_json(read_input_file(path), path); }
+Scene load_scene_file(const std::string& path) {
+  Scene scene = parse_scene_json(read_input_file(path), path);
+  scene.sources.insert(scene.sources.begin(), path);
+  return scene;
+}
 
 }  // namespace shadelab

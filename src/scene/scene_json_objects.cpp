@@ -111,6 +111,7 @@ const SceneParse::LoadedModel& load_mesh_file(const JsonNode& node, SceneParse& 
     parse.scene.meshes.push_back(std::move(model.meshes[i]));
   }
   for (std::string& w : model.warnings) parse.scene.warnings.push_back(std::move(w));
+  parse.scene.sources.push_back(path);
   return parse.models.emplace(path, std::move(loaded)).first->second;
 }
 

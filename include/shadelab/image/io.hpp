@@ -37,7 +37,18 @@ Image read_image(const std::string& path);
 // anything; false where the bytes are not an image stb_image knows.
 bool encoded_image_size(const unsigned char* bytes, std::size_t size, int& width, int& height);
 
-// Writes `bytes` to `path` atomically (temporary file + rename). Throws InputError on failure.
+// Writes `bytes` to `path` atomically: into an unnamed file in the same folder (O_TMPFILE; a short named
+// temporary file where the file system has none), renamed over `path` only when complete, so that a
+// reader never sees half a file and a killed writer leaves nothing. Throws InputError on failure (a full
+// disk, EFBIG under `ulimit -f` once SIGXFSZ is ignored, a missing folder) and when `path` exists but is
+// not a regular file (a device, a FIFO, a directory: never replaced).
 void write_file_atomically(const std::string& path, const std::string& bytes);
+
+// Throws InputError when `path` exists and is not a regular file (after following links).
+void require_replaceable_file(const std::string& path);
+
+// Removes the named temporary files being written at this moment (async-signal-safe: for a SIGTERM or
+// SIGINT handler that then ends the process).
+void remove_temporary_files_from_signal_handler();
 
 }  // namespace shadelab

@@ -33,6 +33,7 @@ struct Scene {
   std::vector<Object> objects;
   std::vector<Image> images;  // images embedded in model files; materials name them "embedded:N"
   std::vector<std::string> warnings;  // things a user should know that did not stop loading
+  std::vector<std::string> sources;   // the files it was read from (scene file, model files; textures are in materials)
 
   std::size_t triangle_count() const;
   // World-space bounds of every object.
