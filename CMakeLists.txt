@@ -33,6 +33,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(hwy CONFIG REQUIRED)  # Highway: the SIMD shading core, dispatched at run time
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # the PNG encoder's compressor
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)  # labels in a real font (tools/text)
 # Optional: without it the ray back ends use the project's own BVH only (`--accel bvh`).
 set(SHADELAB_HAVE_EMBREE OFF)
 if(SHADELAB_WITH_EMBREE)
@@ -60,7 +61,7 @@ if(SHADELAB_HAVE_EMBREE)
   target_compile_definitions(shadelab_ray PRIVATE SHADELAB_HAVE_EMBREE)
 endif()
 shadelab_module(render  PUBLIC_DEPS shadelab_core shadelab_image shadelab_scene shadelab_raster shadelab_ray)
-shadelab_module(tools   PUBLIC_DEPS shadelab_render PRIVATE_DEPS PkgConfig::STB)
+shadelab_module(tools   PUBLIC_DEPS shadelab_render PRIVATE_DEPS PkgConfig::STB PkgConfig::FREETYPE fmt::fmt)
 
 # The whole library as one target, for users of the installed package.
 add_library(shadelab INTERFACE)
@@ -68,7 +69,8 @@ add_library(shadelab::shadelab ALIAS shadelab)
 target_link_libraries(shadelab INTERFACE shadelab_core shadelab_image shadelab_scene shadelab_shading
                                          shadelab_raster shadelab_ray shadelab_render shadelab_tools)
 
-add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp)
+add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp src/cli/progress.cpp src/cli/profile_command.cpp
+                            src/cli/compare_command.cpp src/cli/diff_command.cpp)
 set_target_properties(shadelab_cli PROPERTIES OUTPUT_NAME shadelab)
 target_include_directories(shadelab_cli PRIVATE src)
 target_link_libraries(shadelab_cli PRIVATE shadelab CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

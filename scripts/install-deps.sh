@@ -9,6 +9,7 @@ packages=(
   libtinyobjloader-dev libtinygltf-dev libassimp-dev libstb-dev libtinyexr-dev
   libhwy-dev       # Highway: the SIMD shading core (run-time dispatch AVX-512/AVX2/SSE4/scalar)
   libdeflate-dev   # the PNG encoder's compressor (fast whole-buffer DEFLATE)
+  libfreetype-dev fonts-dejavu-core   # labels of plots and sheets in a real font (DejaVu Sans)
   libspng-dev      # tests only: a second PNG decoder that checks the encoder's files
   assimp-testmodels   # a corpus of real model files from many tools, for the loader tests
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -24,7 +24,6 @@
 #include "shadelab/shading/surface.hpp"
 #include "shadelab/core/parallel.hpp"
 #include "shadelab/tools/bench.hpp"
-#include "shadelab/tools/sheet.hpp"
 
 namespace shadelab::cli {
 namespace {
@@ -283,33 +282,7 @@ int render_command(const RenderOptions& options) {
   return stopped ? 130 : 0;  // 130: stopped by Ctrl-C, as shells report it
 }
 
-int sheet_command(const SheetOptions& options) {
-  check_output_path(options.output);
-  Scene scene = load_any(options.scene);
-  RenderSettings settings = scene.settings;
-  apply_overrides(options.settings, settings);
-  settings.width = options.cell_width;
-  settings.height = options.cell_height;
-  SheetLayout layout;
-  for (const std::string& l : options.lighting)
-    layout.lighting.push_back(parse_or_throw("--lighting", l, parse_lighting_model, "lambert, phong, blinn-phong, gl, none"));
-  for (const std::string& s : options.shading)
-    layout.shading.push_back(parse_or_throw("--shading", s, parse_shading_model, "flat, gouraud, phong"));
-  validate_scene(scene);
-  std::vector<std::string> warnings = scene.warnings;
-  for (LightingModel lighting : layout.lighting) {
-    RenderSettings row = settings;
-    row.lighting = lighting;
-    for (std::string& w : lighting_warnings(scene, row))
-      if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(std::move(w));
-  }
-  for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", w.c_str());
-  const Image sheet = make_comparison_sheet(scene, settings, layout);
-  write_image(options.output, sheet, encode_settings(settings));
-  std::printf("shadelab: wrote %s (%zu x %zu renders of %s)\n", absolute(options.output).c_str(),
-              layout.lighting.size(), layout.shading.size(), options.scene.c_str());
-  return 0;
-}
+// sheet_command is in compare_command.cpp: a comparison along the lighting and shading axes.
 
 namespace {
 

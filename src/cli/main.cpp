@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/tool_commands.hpp"
 #include "shadelab/scene/settings.hpp"
 
 namespace {
@@ -47,16 +48,19 @@ bool known_command(const CLI::App& app, const std::string& name) {
   return false;
 }
 
-void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
+// `models` false leaves out --lighting, --shading and --backend (compare takes lists of them instead).
+void add_settings_flags(CLI::App& app, SettingsOverrides& s, bool models = true) {
   using shadelab::kMaxImageSide;
   optional_option(app, "--width", s.width, "image width in pixels")->check(CLI::Range(1, kMaxImageSide));
   optional_option(app, "--height", s.height, "image height in pixels")->check(CLI::Range(1, kMaxImageSide));
-  optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit)")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
-  optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
-      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-  optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster) or path (path-traced reference)")
-      ->check(CLI::IsMember({"raster", "ray", "path"}));
+  if (models) {
+    optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit)")
+        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
+    optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
+        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+    optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster) or path (path-traced reference)")
+        ->check(CLI::IsMember({"raster", "ray", "path"}));
+  }
   optional_option(app, "--cull", s.cull, "face culling: none, back")->check(CLI::IsMember({"none", "back"}));
   optional_option(app, "--encoding", s.encoding,
                   "output encoding: srgb (for display) or linear; default: srgb for .png/.ppm, linear radiance for .pfm/.exr")
@@ -140,6 +144,44 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("scenes", "list the built-in scenes");
 
+  // profile, compare, diff: seeing why (cli/tool_commands.hpp).
+  shadelab::cli::ProfileCommandOptions profile;
+  CLI::App* profile_cmd = app.add_subcommand("profile", "plot or tabulate the radiance along a row, column or line of a render");
+  profile_cmd->add_option("scene", profile.scene, "a scene file, model or built-in name (default: showcase)");
+  profile_cmd->add_option("-o,--out", profile.output, "output: .csv (a table), .svg or .png (a plot)")->required();
+  optional_option(*profile_cmd, "--row", profile.row, "the pixels of row Y (0 = top)");
+  optional_option(*profile_cmd, "--column", profile.column, "the pixels of column X (0 = left)");
+  profile_cmd->add_option("--line", profile.line, "the pixels from (X0, Y0) to (X1, Y1), ends included")
+      ->delimiter(',')->expected(4)->type_name("X0,Y0,X1,Y1");
+  profile_cmd->add_flag("--terms", profile.terms, "also the ambient, diffuse, specular and emission terms (one render each)");
+  profile_cmd->add_flag("--derivative", profile.derivative, "CSV: add the first difference dr,dg,db (plots always show it)");
+  profile_cmd->add_flag("-q,--quiet", profile.quiet, "print nothing on success");
+  add_settings_flags(*profile_cmd, profile.settings);
+
+  shadelab::cli::CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "a labelled contact sheet of one scene along axes: lighting, shading, backend, --vary");
+  compare_cmd->add_option("scene", compare.scene, "a scene file, model or built-in name (default: showcase)");
+  compare_cmd->add_option("-o,--out", compare.output, "output image")->required();
+  compare_cmd->add_option("--lighting", compare.lighting, "lighting models along an axis: lambert,phong,blinn-phong,gl,none")
+      ->delimiter(',');
+  compare_cmd->add_option("--shading", compare.shading, "shading models along an axis: flat,gouraud,phong")->delimiter(',');
+  compare_cmd->add_option("--backend", compare.backend, "back ends along an axis: raster,ray,path")->delimiter(',');
+  compare_cmd->add_option("--vary", compare.vary,
+                          "an axis of edits: material[.i].FIELD=5,20,80 or light[i].FIELD=X,Y,Z;X,Y,Z (repeatable)");
+  compare_cmd->add_flag("-q,--quiet", compare.quiet, "print nothing on success");
+  add_settings_flags(*compare_cmd, compare.settings, false);
+
+  shadelab::cli::DiffOptions diff;
+  CLI::App* diff_cmd = app.add_subcommand("diff", "RMSE, PSNR and max error of two images, and a false-colour picture of |a - b|");
+  diff_cmd->add_option("a", diff.a, "an image: .png .ppm .pfm .exr")->required();
+  diff_cmd->add_option("b", diff.b, "the image to compare it with, of the same size")->required();
+  diff_cmd->add_option("-o,--out", diff.output, "false-colour difference picture (viridis, with a scale bar)");
+  diff_cmd->add_option("--tolerance", diff.tolerance, "a pixel is over when a channel differs by more (0..1, default 0.01)")
+      ->check(kFinite & CLI::NonNegativeNumber);
+  diff_cmd->add_flag("--json", diff.json, "print one JSON object: rmse, psnr, max, over_tolerance, ...");
+  diff_cmd->add_flag("-q,--quiet", diff.quiet, "print nothing but errors");
+
   shadelab::cli::BenchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand(
       "bench", "time frames of a scene prepared once (or, without SCENE, the named workloads as a table)");
@@ -160,7 +202,7 @@ int main(int argc, char** argv) {
 
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
-    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, scenes, info or bench (see shadelab --help)\n",
+    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, compare, profile, diff, scenes, info or bench (see shadelab --help)\n",
                  argv[1]);
     return 2;
   }
@@ -182,6 +224,9 @@ int main(int argc, char** argv) {
   if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
   if (bench_cmd->parsed()) return guarded("bench", [&] { return bench_command(bench); });
+  if (profile_cmd->parsed()) return guarded("profile", [&] { return profile_command(profile); });
+  if (compare_cmd->parsed()) return guarded("compare", [&] { return compare_command(compare); });
+  if (diff_cmd->parsed()) return guarded("diff", [&] { return diff_command(diff); });
   if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file, info_up); });
   return guarded("scenes", [] { return scenes_command(); });
 }

@@ -31,12 +31,13 @@ float channel_difference(float a, float b) {
 ImageDifference compare_images(const Image& a, const Image& b, float tolerance) {
   require_same_size(a, b, "compare_images");
   ImageDifference d;
-  double sum = 0.0;
+  double sum = 0.0, squares = 0.0;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) {
     bool over = false;
     for (int c = 0; c < 3; ++c) {
       const float diff = channel_difference(a.pixels[i][c], b.pixels[i][c]);
       sum += diff;
+      squares += static_cast<double>(diff) * diff;
       if (diff > d.max_abs) d.max_abs = diff;
       if (diff > tolerance) over = true;
     }
@@ -45,8 +46,14 @@ ImageDifference compare_images(const Image& a, const Image& b, float tolerance) 
   if (!a.pixels.empty()) {
     d.mean_abs = sum / (3.0 * static_cast<double>(a.pixels.size()));
     d.fraction_over = static_cast<double>(d.pixels_over) / static_cast<double>(a.pixels.size());
+    d.rmse = std::sqrt(squares / (3.0 * static_cast<double>(a.pixels.size())));
   }
   return d;
+}
+
+double psnr(double rmse, double peak) {
+  if (rmse == 0.0) return std::numeric_limits<double>::infinity();
+  return 20.0 * std::log10(peak / rmse);
 }
 
 Image difference_image(const Image& a, const Image& b, float gain) {
