@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/progress.hpp"
 #include "shadelab/core/error.hpp"
 #include "shadelab/core/transform.hpp"
 #include "shadelab/image/io.hpp"
@@ -168,18 +169,14 @@ PathStats render_path_progressively(const Scene& scene, const RenderSettings& se
                                     bool quiet, std::optional<double> max_seconds, bool& over_time) {
   validate_settings(settings);
   const EncodeSettings encode = encode_settings(settings);
-  const bool live = !quiet && isatty(STDERR_FILENO);
+  Progress bar(Progress::mode_for(quiet));
+  bar.begin("path tracing", settings.samples_per_pixel, "samples per pixel");
   interrupted.store(false);
   auto previous = std::signal(SIGINT, on_interrupt);
   const auto start = std::chrono::steady_clock::now();
   const PathProgress progress = [&](const Image& average, int samples_done) {
     write_image(output, average, encode);
-    if (live) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\rshadelab: path tracing %d/%d samples per pixel, %.2f M samples/s   ", samples_done,
-                   settings.samples_per_pixel,
-                   static_cast<double>(samples_done) * settings.width * settings.height / std::max(s, 1e-9) / 1e6);
-    }
+    bar.update(samples_done);
     if (max_seconds && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= *max_seconds) {
       over_time = true;
       return false;
@@ -196,7 +193,8 @@ PathStats render_path_progressively(const Scene& scene, const RenderSettings& se
     throw;
   }
   std::signal(SIGINT, previous);
-  if (live) std::fprintf(stderr, "\n");
+  bar.update(result.stats.samples_per_pixel);
+  bar.end();
   write_image(output, result.image, encode);
   return result.stats;
 }
@@ -244,12 +242,19 @@ int render_command(const RenderOptions& options) {
   bool stopped = false, over_time = false;
   if (settings.backend == Backend::path) {
     const PathStats stats =
-        render_path_progressively(scene, settings, options.output, options.quiet, options.max_seconds, over_time);
+        render_path_progressively(scene, settings, options.output, options.quiet || options.json, options.max_seconds, over_time);
     extra = fmt::format(", {} samples per pixel{}, {:.2f} M samples/s", stats.samples_per_pixel,
                         over_time ? " (the --max-seconds budget)" : "", stats.samples_per_second / 1e6);
     stopped = stats.stopped && !over_time;
   } else {
-    write_image(options.output, render(scene, settings), encode_settings(settings));
+    // A big picture takes seconds: say so (render() has no progress of its own to report).
+    Progress progress(Progress::mode_for(options.quiet || options.json));
+    const bool big = static_cast<long long>(settings.width) * settings.height * settings.samples >= (1LL << 22);
+    if (big) progress.begin("rendering", 1, "frame");
+    const Image image = render(scene, settings);
+    progress.update(1);
+    progress.end();
+    write_image(options.output, image, encode_settings(settings));
     if (settings.samples > 1) extra = fmt::format(", {} samples per pixel", settings.samples);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -77,6 +77,7 @@ int profile_command(const ProfileCommandOptions& options) {
   const int renders = options.terms ? 5 : 1;
   progress.begin("rendering", renders, renders == 1 ? "render" : "renders (the picture and its four terms)");
   const Profile profile = measure_profile(scene, settings, profile_options);
+  progress.update(renders);
   progress.end();
 
   const std::string title = fmt::format("{} of {} ({}, {}, {})", where, std::filesystem::path(scene.name).filename().string(),

@@ -54,14 +54,14 @@ void Progress::note(const std::string& line) {
 
 void Progress::end() {
   if (!open_) return;
-  done_ = total_;
   const double s = seconds_since(start_);
   if (mode_ == Mode::live) {
     draw(true);
     std::fputs("\n", stderr);
   } else if (mode_ == Mode::lines) {
-    std::fprintf(stderr, "shadelab: %s: %ld %s in %.2f s (%.3g/s)\n", stage_.c_str(), total_, unit_.c_str(), s,
-                 static_cast<double>(total_) / std::max(s, 1e-9));
+    const std::string count = done_ == total_ ? std::to_string(total_) : fmt::format("{} of {}", done_, total_);
+    std::fprintf(stderr, "shadelab: %s: %s %s in %.2f s (%.3g/s)\n", stage_.c_str(), count.c_str(), unit_.c_str(), s,
+                 static_cast<double>(done_) / std::max(s, 1e-9));
   }
   std::fflush(stderr);
   open_ = false;

@@ -28,7 +28,8 @@ class Progress {
   void update(long done);
   // A line kept in the log (lines mode only).
   void note(const std::string& line);
-  // Ends the stage: live, the bar's last state and a newline; lines, "shadelab: STAGE: N UNIT in S s (R/s)".
+  // Ends the stage: live, the bar's last state and a newline; lines, "shadelab: STAGE: N UNIT in S s (R/s)"
+  // (N the units done: "16 of 64" for a stage stopped early).
   void end();
   Mode mode() const { return mode_; }
 

@@ -257,6 +257,7 @@ ContactSheet make_contact_sheet(const Scene& scene, const RenderSettings& settin
   const int width = left + sheet.columns * settings.width + (sheet.columns - 1) * kGap;
   const int height = top + sheet.rows * settings.height + (sheet.rows - 1) * kGap;
   sheet.image = Image(std::max(width, 1), height, kMargin);
+  sheet.column_labels_y = title_h;
   if (!axes.empty()) draw_text(sheet.image, kPad, kPad / 2, fit_text(title, size, width - 2 * kPad), size, kDim + 0.35f);
 
   Renderer renderer(scene);  // one preparation (BVH, textures, shadow maps) for every tile

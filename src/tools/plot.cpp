@@ -41,13 +41,17 @@ struct Range {
 };
 
 // The finite values of every series, with 0 included (radiance and its differences are read against 0),
-// widened to whole ticks.
+// widened by 4 % and then to whole ticks.
 Range value_range(const PlotPanel& panel) {
   double lo = 0.0, hi = 0.0;
   for (const PlotSeries& s : panel.series)
     for (double v : s.y)
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   if (hi - lo < 1e-12) hi = lo + 1.0;
+  // A little headroom, so that a curve's peak does not run along the frame.
+  const double span = hi - lo;
+  if (hi > 0) hi += 0.04 * span;
+  if (lo < 0) lo -= 0.04 * span;
   const double step = step_of(lo, hi, 6);
   return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step};
 }

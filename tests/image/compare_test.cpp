@@ -63,3 +63,25 @@ TEST(DifferenceImage, AbsoluteDifferenceTimesGain) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// Half the pixels off by 0.1 in every channel: MSE = 0.1²/2 = 0.005, RMSE = √0.005 ≈ 0.070711,
+// PSNR = 20·log10(1/RMSE) = 10·log10(200) ≈ 23.0103 dB.
+TEST(CompareImages, RmseAndPsnrOfAKnownPair) {
+  Image a(4, 2, Vec3(0.5f));
+  Image b = a;
+  for (int x = 0; x < 4; ++x) b.at(x, 0) = Vec3(0.6f);
+  const ImageDifference d = compare_images(a, b, 0.05f);
+  EXPECT_NEAR(d.rmse, std::sqrt(0.005), 1e-6);
+  EXPECT_NEAR(psnr(d.rmse), 10.0 * std::log10(200.0), 1e-4);
+  EXPECT_NEAR(d.max_abs, 0.1f, 1e-6f);
+  EXPECT_DOUBLE_EQ(d.fraction_over, 0.5);
+  EXPECT_EQ(compare_images(a, a, 0.0f).rmse, 0.0);
+  EXPECT_TRUE(std::isinf(psnr(0.0)));
+  EXPECT_NEAR(psnr(0.5, 2.0), 20.0 * std::log10(4.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace shadelab

@@ -55,6 +55,7 @@ struct ContactSheet {
   Image image;  // linear, like a render; labels in white on a dark margin
   int tile_width = 0, tile_height = 0;
   int rows = 0, columns = 0;
+  int column_labels_y = 0;       // the top of the band of column labels (the tiles start under it)
   std::vector<SheetTile> tiles;  // row by row
 };
 
