@@ -8,6 +8,16 @@ mkdir -p "$out"
 "$bin" render showcase --width 640 --height 480 -o "$out/showcase.png"
 "$bin" sheet spheres --rows lambert phong blinn-phong --columns flat gouraud phong \
   --cell-width 320 --cell-height 240 -o "$out/spheres-sheet.png"
+# Seeing why: a profile across a Gouraud-shaded sphere (Mach bands), a comparison along three axes,
+# and the difference of the raster and path-traced Cornell boxes.
+"$bin" profile "$root/examples/scenes/mach-bands.json" --line 125,150,355,150 -q -o "$out/profile-mach-bands.png"
+"$bin" compare spheres --width 320 --height 180 --vary material.shininess=5,40,200 --shading gouraud,phong \
+  -q -o "$out/compare-shininess.png"
+tmp=$(mktemp -d)
+"$bin" render cornell --width 200 --height 200 -q -o "$tmp/raster.pfm"
+"$bin" render cornell --width 200 --height 200 --backend path --spp "${CORNELL_DIFF_SPP:-256}" -q -o "$tmp/path.pfm"
+"$bin" diff "$tmp/raster.pfm" "$tmp/path.pfm" --scale 0.5 -q -o "$out/diff-cornell.png"
+rm -r "$tmp"
 # The Cornell box three ways: local raster Phong with ambient, ray cast with shadows, path traced.
 "$bin" render cornell --width 360 --height 360 -o "$out/cornell-raster.png"
 "$bin" render cornell --width 360 --height 360 --backend ray --shadows -o "$out/cornell-ray-shadows.png"

@@ -74,26 +74,33 @@ int compare_command(const CompareOptions& options) {
   apply_overrides(overrides, settings);
   validate_settings(settings);
 
+  std::vector<std::string> order = options.axis_order;
+  if (order.empty()) {
+    for (const char* name : {"lighting", "shading", "backend"}) order.push_back(name);
+    order.insert(order.end(), options.vary.size(), "vary");
+  }
   std::vector<CompareAxis> axes;
-  if (!options.lighting.empty())
-    axes.push_back(lighting_axis(parse_all("--lighting", options.lighting, parse_lighting_model,
-                                           "lambert, phong, blinn-phong, gl, none")));
-  if (!options.shading.empty())
-    axes.push_back(shading_axis(parse_all("--shading", options.shading, parse_shading_model, "flat, gouraud, phong")));
-  if (!options.backend.empty())
-    axes.push_back(backend_axis(parse_all("--backend", options.backend, parse_backend, "raster, ray, path")));
-  for (const std::string& spec : options.vary) axes.push_back(parse_vary(spec, scene));
+  std::size_t next_vary = 0;
+  for (const std::string& name : order) {
+    if (name == "lighting" && !options.lighting.empty())
+      axes.push_back(lighting_axis(parse_all("--lighting", options.lighting, parse_lighting_model,
+                                             "lambert, phong, blinn-phong, gl, none")));
+    if (name == "shading" && !options.shading.empty())
+      axes.push_back(shading_axis(parse_all("--shading", options.shading, parse_shading_model, "flat, gouraud, phong")));
+    if (name == "backend" && !options.backend.empty())
+      axes.push_back(backend_axis(parse_all("--backend", options.backend, parse_backend, "raster, ray, path")));
+    if (name == "vary" && next_vary < options.vary.size()) axes.push_back(parse_vary(options.vary[next_vary++], scene));
+  }
   if (axes.empty())
     throw InputError({}, "--lighting/--shading/--backend/--vary", "give at least one axis to compare along, e.g. --lighting phong,blinn-phong");
 
   if (!options.quiet) {
     std::vector<std::string> warnings = scene.warnings;
-    for (LightingModel lighting : {LightingModel::lambert, LightingModel::phong, LightingModel::blinn_phong, LightingModel::gl,
-                                   LightingModel::none}) {
-      if (axes.front().name == "lighting" ? std::none_of(axes.front().values.begin(), axes.front().values.end(),
-                                                           [&](const AxisValue& v) { return v.label == to_string(lighting); })
-                                          : lighting != settings.lighting)
-        continue;
+    const auto lighting_axis_given = std::find_if(axes.begin(), axes.end(), [](const CompareAxis& a) { return a.name == "lighting"; });
+    const std::vector<LightingModel> models =
+        lighting_axis_given == axes.end() ? std::vector<LightingModel>{settings.lighting}
+                                          : parse_all("--lighting", options.lighting, parse_lighting_model, "");
+    for (LightingModel lighting : models) {
       RenderSettings row = settings;
       row.lighting = lighting;
       for (std::string& w : lighting_warnings(scene, row))

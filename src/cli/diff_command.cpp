@@ -22,9 +22,11 @@ int diff_command(const DiffOptions& options) {
                                                 a.height, options.b, b.width, b.height));
   const ImageDifference d = compare_images(a, b, options.tolerance);
   const double p = psnr(d.rmse);
+  if (options.scale && !(*options.scale > 0.0f && std::isfinite(*options.scale)))
+    throw InputError({}, "--scale", "expected a finite number above 0");
+  const float scale = options.scale.value_or(d.max_abs > 0 && std::isfinite(d.max_abs) ? d.max_abs : 1.0f);
   if (!options.output.empty())
-    write_image(options.output, false_colour_difference(a, b, d.max_abs > 0 && std::isfinite(d.max_abs) ? d.max_abs : 1.0f),
-                EncodeSettings{0.0f, OutputEncoding::linear});
+    write_image(options.output, false_colour_difference(a, b, scale), EncodeSettings{0.0f, OutputEncoding::linear});
   if (options.json) {
     nlohmann::json report = {{"a", options.a},
                              {"b", options.b},

@@ -1,6 +1,7 @@
 // cli/main.cpp — the `shadelab` command: argument parsing only; the work is in commands.cpp.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -179,6 +180,8 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("-o,--out", diff.output, "false-colour difference picture (viridis, with a scale bar)");
   diff_cmd->add_option("--tolerance", diff.tolerance, "a pixel is over when a channel differs by more (0..1, default 0.01)")
       ->check(kFinite & CLI::NonNegativeNumber);
+  optional_option(*diff_cmd, "--scale", diff.scale, "the difference at the top of the colour map (default: the largest)")
+      ->check(kFinite & CLI::PositiveNumber);
   diff_cmd->add_flag("--json", diff.json, "print one JSON object: rmse, psnr, max, over_tolerance, ...");
   diff_cmd->add_flag("-q,--quiet", diff.quiet, "print nothing but errors");
 
@@ -225,7 +228,16 @@ int main(int argc, char** argv) {
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
   if (bench_cmd->parsed()) return guarded("bench", [&] { return bench_command(bench); });
   if (profile_cmd->parsed()) return guarded("profile", [&] { return profile_command(profile); });
-  if (compare_cmd->parsed()) return guarded("compare", [&] { return compare_command(compare); });
+  if (compare_cmd->parsed()) {
+    // The axes in the order they were typed: the first makes the rows.
+    for (const CLI::Option* o : compare_cmd->parse_order()) {
+      const std::string name = o->get_name().substr(2);  // "--lighting" -> "lighting"
+      if (name != "lighting" && name != "shading" && name != "backend" && name != "vary") continue;
+      if (name == "vary" || std::find(compare.axis_order.begin(), compare.axis_order.end(), name) == compare.axis_order.end())
+        compare.axis_order.push_back(name);
+    }
+    return guarded("compare", [&] { return compare_command(compare); });
+  }
   if (diff_cmd->parsed()) return guarded("diff", [&] { return diff_command(diff); });
   if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file, info_up); });
   return guarded("scenes", [] { return scenes_command(); });

@@ -80,12 +80,14 @@ int profile_command(const ProfileCommandOptions& options) {
   progress.update(renders);
   progress.end();
 
-  const std::string title = fmt::format("{} of {} ({}, {}, {})", where, std::filesystem::path(scene.name).filename().string(),
-                                        to_string(settings.lighting), to_string(settings.shading), to_string(settings.backend));
+  const std::string title = fmt::format("{} of {}", where, std::filesystem::path(scene.name).filename().string());
   if (format == ProfileFormat::csv) {
     write_file_atomically(options.output, profile_csv(profile, options.derivative));
   } else {
-    const Drawing drawing = layout_plot(profile_plot(profile, title));
+    Plot plot = profile_plot(profile, title);
+    plot.x_label += fmt::format(" \u2014 {} lighting, {} shading, {}", to_string(settings.lighting),
+                                to_string(settings.shading), to_string(settings.backend));
+    const Drawing drawing = layout_plot(plot);
     if (format == ProfileFormat::svg)
       write_file_atomically(options.output, to_svg(drawing));
     else

@@ -30,8 +30,11 @@ struct CompareOptions {
   std::string scene = "showcase";
   std::string output;
   SettingsOverrides settings;  // --width and --height are one tile's size (default 320 x 240)
-  std::vector<std::string> lighting, shading, backend;  // the axes given, in this order
-  std::vector<std::string> vary;                        // then these (tools/compare.hpp's syntax)
+  std::vector<std::string> lighting, shading, backend;  // the axes given
+  std::vector<std::string> vary;                        // tools/compare.hpp's syntax, one axis each
+  // The order the axes were given in: "lighting", "shading", "backend", "vary" (once per --vary). The
+  // first makes the rows. Empty: lighting, shading, backend, then the --vary axes.
+  std::vector<std::string> axis_order;
   bool quiet = false;
 };
 int compare_command(const CompareOptions& options);
@@ -41,6 +44,7 @@ struct DiffOptions {
   std::string a, b;
   std::string output;       // the false-colour picture; none = numbers only
   float tolerance = 0.01f;  // a pixel is over when some channel differs by more (0..1 scale)
+  std::optional<float> scale;  // the difference at the top of the false-colour map (default: the largest)
   bool json = false;
   bool quiet = false;
 };

@@ -34,6 +34,7 @@ Image false_colour_difference(const Image& a, const Image& b, float scale) {
   const int width = std::max(a.width, 300);
   Image out(width, a.height + kBand, Vec3(1.0f));
   const float s = scale > 0 ? scale : 1.0f;
+  const int left = (width - a.width) / 2;  // the map centred over the scale bar
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
       float e = 0.0f;
@@ -43,7 +44,7 @@ Image false_colour_difference(const Image& a, const Image& b, float scale) {
         const float d = nan_a || nan_b ? (nan_a == nan_b ? 0.0f : INFINITY) : pa == pb ? 0.0f : std::fabs(pa - pb);
         e = std::max(e, d);
       }
-      out.at(x, y) = viridis(e / s);
+      out.at(left + x, y) = viridis(e / s);
     }
   // The scale bar: viridis from 0 to `scale`, ticks at nice values, the caption on its right.
   const int bar_x0 = kPad, bar_x1 = width - kPad, bar_y = a.height + 8;

@@ -66,7 +66,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   std::vector<double> ticks;
   if (!(hi > lo)) return {lo};
   const double step = step_of(lo, hi, target);
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1.0) ticks.push_back(k * step);
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1.0)
+    ticks.push_back(k * step + 0.0);  // + 0.0: never −0
   return ticks;
 }
 
@@ -120,7 +121,10 @@ Drawing layout_plot(const Plot& plot) {
 
     // Title on the left, legend on the right, both above the box.
     const float text_y = top + (kTitleBand - static_cast<float>(text_height(kTitleSize))) / 2;
-    d.texts.push_back({box_x0, text_y, panel.title, kTitleSize, kInk, TextAnchor::start});
+    int legend = 0;
+    for (const PlotSeries& s : panel.series) legend += text_width(s.name, kTickSize) + 36;
+    d.texts.push_back({box_x0, text_y, fit_text(panel.title, kTitleSize, static_cast<int>(box_x1 - box_x0) - legend - 12),
+                       kTitleSize, kInk, TextAnchor::start});
     float right = box_x1;
     for (auto s = panel.series.rbegin(); s != panel.series.rend(); ++s) {
       right -= static_cast<float>(text_width(s->name, kTickSize));

@@ -145,7 +145,7 @@ Plot profile_plot(const Profile& profile, const std::string& title) {
     values.push_back(profile.samples[i].value);
   }
   const std::string quantity = profile.linear ? "radiance (linear)" : "encoded value";
-  plot.panels.push_back({title.empty() ? quantity : title + " \u2014 " + quantity, channel_series(values)});
+  plot.panels.push_back({title.empty() ? quantity : quantity + ", " + title, channel_series(values)});
   if (profile.has_terms) {
     PlotPanel terms{"terms, luminance Y", {}};
     const Vec3 colours[] = {{0.45f, 0.45f, 0.45f}, {0.1f, 0.45f, 0.8f}, {0.9f, 0.55f, 0.05f}, {0.75f, 0.15f, 0.6f}};

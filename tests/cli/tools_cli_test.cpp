@@ -112,8 +112,10 @@ TEST(DiffCli, KnownImagesGiveTheAnalyticNumbers) {
   EXPECT_GE(picture.width, 2);
   EXPECT_GT(picture.height, 2) << "the map and its scale bar";
   // The differing pixel is the top of the colour map (viridis yellow), the others its bottom (purple).
-  EXPECT_GT(picture.at(1, 0).x, 0.9f);
-  EXPECT_LT(picture.at(0, 0).y, 0.05f);
+  const int left = (picture.width - 2) / 2;  // the map is centred over the scale bar
+  EXPECT_GT(picture.at(left + 1, 0).x, 0.9f);
+  EXPECT_LT(picture.at(left, 0).y, 0.05f);
+  EXPECT_LT(picture.at(left, 1).y, 0.05f);
   const auto text = run_shadelab("diff " + ab);
   EXPECT_EQ(text.exit_code, 0);
   EXPECT_NE(text.output.find("RMSE 0.1"), std::string::npos) << text.output;
@@ -211,6 +213,26 @@ TEST(CompareCli, AMissingFontFallsBackToTheBitmapLabels) {
   int white = 0;
   for (const Vec3& p : sheet.pixels) white += p == Vec3(1.0f);
   EXPECT_GT(white, 20) << "the bitmap labels are drawn";
+}
+
+}  // namespace
+
+namespace {
+
+// The first axis typed makes the rows, whatever its kind.
+TEST(CompareCli, TheFirstAxisTypedMakesTheRows) {
+  const fs::path dir = shadelab::test::output_dir();
+  const std::string out = " -o " + quote((dir / "c.png").string());
+  const auto vary_first = run_shadelab("compare spheres -q --width 24 --height 16 --vary material.shininess=5,20,80 --shading gouraud,phong" + out);
+  ASSERT_EQ(vary_first.exit_code, 0) << vary_first.output;
+  const Image a = shadelab::read_image((dir / "c.png").string());
+  const auto shading_first = run_shadelab("compare spheres -q --width 24 --height 16 --shading gouraud,phong --vary material.shininess=5,20,80" + out);
+  ASSERT_EQ(shading_first.exit_code, 0) << shading_first.output;
+  const Image b = shadelab::read_image((dir / "c.png").string());
+  EXPECT_GT(a.height, 3 * 16);
+  EXPECT_LT(a.height, 4 * 16 + 60) << "three rows of tiles and the label bands";
+  EXPECT_LT(b.height, 3 * 16 + 50) << "two rows of tiles and the label bands";
+  EXPECT_GT(b.width, 3 * 24);
 }
 
 }  // namespace

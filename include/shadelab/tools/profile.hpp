@@ -66,7 +66,8 @@ std::vector<Vec3> first_difference(const Profile& profile);
 // difference left empty).
 std::string profile_csv(const Profile& profile, bool difference);
 // Panels: the channels; the terms (as luminance Y = 0.2126 R + 0.7152 G + 0.0722 B) when measured; the
-// first difference of the channels. The x axis is the sample index along the line.
+// first difference of the channels. The x axis is the sample index along the line; `title` (what was
+// profiled: "row 150 of scene.json (...)") follows the quantity in the first panel's title.
 Plot profile_plot(const Profile& profile, const std::string& title);
 
 }  // namespace shadelab
