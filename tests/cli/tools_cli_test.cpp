@@ -236,3 +236,36 @@ TEST(CompareCli, TheFirstAxisTypedMakesTheRows) {
 }
 
 }  // namespace
+
+namespace {
+
+// What a profile is for: along the centre row of a plane under a point light at height h, seen straight
+// down through an orthographic camera 4 units tall (pixel x at X = −2 + (x + ½)·4/33, row 16 at Z = 0),
+// L(X) = (ρd/π)·cosθ·Φ/(4πd²) with d² = X² + h² and cosθ = h/d: the inverse-square law times the cosine.
+TEST(ProfileCli, FollowsTheInverseSquareAndCosineLawsAcrossAPlane) {
+  constexpr double kPi = 3.14159265358979323846, power = 150.0, h = 1.0;
+  const fs::path dir = shadelab::test::output_dir();
+  std::ofstream(dir / "plane.json") << R"({
+    "camera": { "eye": [0, 6, 0], "target": [0, 0, 0], "up": [0, 0, -1], "projection": "orthographic", "height": 4 },
+    "settings": { "width": 33, "height": 33, "lighting": "lambert", "shading": "phong", "ambient": [0, 0, 0] },
+    "materials": { "grey": { "ambient": [0, 0, 0], "diffuse": [0.8, 0.6, 0.4], "specular": [0, 0, 0] } },
+    "lights": [ { "type": "point", "position": [0, 1, 0], "power": 150 } ],
+    "objects": [ { "primitive": "plane", "size": [6, 6], "material": "grey" } ]
+  })";
+  const auto r = run_shadelab("profile " + quote((dir / "plane.json").string()) + " -q --row 16 -o " +
+                              quote((dir / "p.csv").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> rows = lines_of(read_text(dir / "p.csv"));
+  ASSERT_EQ(rows.size(), 34u);
+  for (int x = 0; x < 33; ++x) {
+    std::istringstream fields(rows[static_cast<std::size_t>(x) + 1]);
+    std::vector<double> v;
+    for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+    const double X = -2.0 + (x + 0.5) * 4.0 / 33.0, d2 = X * X + h * h, cos_theta = h / std::sqrt(d2);
+    const double irradiance = power * cos_theta / (4 * kPi * d2);
+    EXPECT_NEAR(v[2], 0.8 / kPi * irradiance, 2e-5 * 0.8 / kPi * irradiance) << "x = " << x;
+    EXPECT_NEAR(v[4], 0.4 / kPi * irradiance, 2e-5 * 0.4 / kPi * irradiance) << "x = " << x;
+  }
+}
+
+}  // namespace
