@@ -56,7 +56,11 @@ Range value_range(const PlotPanel& panel) {
   return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step};
 }
 
+// A one-pixel line on a pixel's centre covers that pixel, not half of two: grid lines and frames snap.
+float snap(float v) { return std::floor(v) + 0.5f; }
+
 void frame(Drawing& d, float x0, float y0, float x1, float y1, Vec3 colour, float width) {
+  x0 = snap(x0), y0 = snap(y0), x1 = snap(x1), y1 = snap(y1);
   d.lines.push_back({{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}}, colour, width});
 }
 
@@ -93,14 +97,16 @@ Drawing layout_plot(const Plot& plot) {
     const std::vector<double> y_ticks = nice_ticks(r.lo, r.hi, 6);
     const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
     for (double t : y_ticks) {
-      d.lines.push_back({{{box_x0, py(t)}, {box_x1, py(t)}}, std::fabs(t) < y_step * 1e-6 ? Vec3(0.6f) : kGrid, 1.0f});
-      d.lines.push_back({{{box_x0 - 5, py(t)}, {box_x0, py(t)}}, kInk, 1.0f});
+      const float y = snap(py(t));
+      d.lines.push_back({{{box_x0, y}, {box_x1, y}}, std::fabs(t) < y_step * 1e-6 ? Vec3(0.6f) : kGrid, 1.0f});
+      d.lines.push_back({{{box_x0 - 5, y}, {box_x0, y}}, kInk, 1.0f});
       d.texts.push_back({box_x0 - 8, py(t) - static_cast<float>(text_height(kTickSize)) / 2, tick_text(t, y_step), kTickSize,
                          kInk, TextAnchor::end});
     }
     for (double t : x_ticks) {
-      d.lines.push_back({{{px(t), box_y0}, {px(t), box_y1}}, kGrid, 1.0f});
-      d.lines.push_back({{{px(t), box_y1}, {px(t), box_y1 + 5}}, kInk, 1.0f});
+      const float x = snap(px(t));
+      d.lines.push_back({{{x, box_y0}, {x, box_y1}}, kGrid, 1.0f});
+      d.lines.push_back({{{x, box_y1}, {x, box_y1 + 5}}, kInk, 1.0f});
       d.texts.push_back({px(t), box_y1 + 6, tick_text(t, x_step), kTickSize, kInk, TextAnchor::middle});
     }
 
