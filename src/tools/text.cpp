@@ -126,6 +126,7 @@ std::string font_path() {
 bool real_font_available() { return font().face != nullptr; }
 
 int text_height(int pixel_size) {
+  if (pixel_size < 1) return 0;
   Font& f = font();
   if (!f.face) return (12 * bitmap_scale(pixel_size) + pixel_size) / 2;
   std::lock_guard<std::mutex> hold(f.lock);
@@ -134,6 +135,7 @@ int text_height(int pixel_size) {
 }
 
 int text_width(const std::string& utf8, int pixel_size) {
+  if (pixel_size < 1) return 0;
   Font& f = font();
   if (!f.face) return bitmap_text_width(utf8, pixel_size);
   std::lock_guard<std::mutex> hold(f.lock);
@@ -141,6 +143,7 @@ int text_width(const std::string& utf8, int pixel_size) {
 }
 
 void draw_text(Image& image, int x, int y, const std::string& utf8, int pixel_size, Vec3 colour) {
+  if (pixel_size < 1 || utf8.empty()) return;
   Font& f = font();
   if (!f.face) return draw_bitmap_text(image, x, y, utf8, pixel_size, colour);
   std::lock_guard<std::mutex> hold(f.lock);
