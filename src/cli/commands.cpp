@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/progress.hpp"
 #include "shadelab/core/error.hpp"
 #include "shadelab/core/input.hpp"
 #include "shadelab/core/transform.hpp"
@@ -25,7 +26,6 @@
 #include "shadelab/shading/surface.hpp"
 #include "shadelab/core/parallel.hpp"
 #include "shadelab/tools/bench.hpp"
-#include "shadelab/tools/sheet.hpp"
 
 namespace shadelab::cli {
 namespace {
@@ -42,6 +42,15 @@ std::string absolute(const std::string& path) {
   const auto p = std::filesystem::absolute(path, ec);
   return ec ? path : p.lexically_normal().string();
 }
+
+// Coverage needs a format with an alpha channel.
+void check_output_alpha(const RenderSettings& settings, const std::string& output) {
+  const ImageFormat format = image_format_for(output);
+  if (settings.transparent && (format == ImageFormat::ppm || format == ImageFormat::pfm))
+    throw InputError(output, "--transparent", "needs an output format with alpha (.png or .exr); .ppm and .pfm have none");
+}
+
+}  // namespace
 
 void check_output_path(const std::string& output) {
   if (output.empty()) throw InputError({}, "-o", "an output file is required (e.g. -o picture.png)");
@@ -64,14 +73,6 @@ void check_output_is_not_an_input(const std::string& output, const Scene& scene)
   }
 }
 
-// Coverage needs a format with an alpha channel.
-void check_output_alpha(const RenderSettings& settings, const std::string& output) {
-  const ImageFormat format = image_format_for(output);
-  if (settings.transparent && (format == ImageFormat::ppm || format == ImageFormat::pfm))
-    throw InputError(output, "--transparent", "needs an output format with alpha (.png or .exr); .ppm and .pfm have none");
-}
-
-}  // namespace
 
 void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.width) s.width = *o.width;
@@ -187,18 +188,14 @@ PathStats render_path_progressively(const Scene& scene, const RenderSettings& se
                                     bool quiet, std::optional<double> max_seconds, bool& over_time) {
   validate_settings(settings);
   const EncodeSettings encode = encode_settings(settings);
-  const bool live = !quiet && isatty(STDERR_FILENO);
+  Progress bar(Progress::mode_for(quiet));
+  bar.begin("path tracing", settings.samples_per_pixel, "samples per pixel");
   interrupted.store(false);
   auto previous = std::signal(SIGINT, on_interrupt);
   const auto start = std::chrono::steady_clock::now();
   const PathProgress progress = [&](const Image& average, int samples_done) {
     write_image(output, average, encode);
-    if (live) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\rshadelab: path tracing %d/%d samples per pixel, %.2f M samples/s   ", samples_done,
-                   settings.samples_per_pixel,
-                   static_cast<double>(samples_done) * settings.width * settings.height / std::max(s, 1e-9) / 1e6);
-    }
+    bar.update(samples_done);
     if (max_seconds && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= *max_seconds) {
       over_time = true;
       return false;
@@ -215,7 +212,8 @@ PathStats render_path_progressively(const Scene& scene, const RenderSettings& se
     throw;
   }
   std::signal(SIGINT, previous);
-  if (live) std::fprintf(stderr, "\n");
+  bar.update(result.stats.samples_per_pixel);
+  bar.end();
   write_image(output, result.image, encode);
   return result.stats;
 }
@@ -265,12 +263,18 @@ int render_command(const RenderOptions& options) {
   bool stopped = false, over_time = false;
   if (settings.backend == Backend::path) {
     const PathStats stats =
-        render_path_progressively(scene, settings, options.output, options.quiet, options.max_seconds, over_time);
+        render_path_progressively(scene, settings, options.output, options.quiet || options.json, options.max_seconds, over_time);
     extra = fmt::format(", {} samples per pixel{}, {:.2f} M samples/s", stats.samples_per_pixel,
                         over_time ? " (the --max-seconds budget)" : "", stats.samples_per_second / 1e6);
     stopped = stats.stopped && !over_time;
   } else {
+    // A big picture takes seconds: say so (render() has no progress of its own to report).
+    Progress progress(Progress::mode_for(options.quiet || options.json));
+    const bool big = static_cast<long long>(settings.width) * settings.height * settings.samples >= (1LL << 22);
+    if (big) progress.begin("rendering", 1, "frame");
     Image picture = render(scene, settings);
+    progress.update(1);
+    progress.end();
     if (plan) picture = write_terms_and_overlay(*plan, scene, settings, std::move(picture), options.quiet || options.json);
     write_image(options.output, picture, encode_settings(settings));
     if (settings.samples > 1) extra = fmt::format(", {} samples per pixel", settings.samples);
@@ -305,33 +309,7 @@ int render_command(const RenderOptions& options) {
   return stopped ? 130 : 0;  // 130: stopped by Ctrl-C, as shells report it
 }
 
-int sheet_command(const SheetOptions& options) {
-  check_output_path(options.output);
-  Scene scene = load_any(options.scene);
-  RenderSettings settings = scene.settings;
-  apply_overrides(options.settings, settings);
-  settings.width = options.cell_width;
-  settings.height = options.cell_height;
-  SheetLayout layout;
-  for (const std::string& l : options.lighting)
-    layout.lighting.push_back(parse_or_throw("--lighting", l, parse_lighting_model, "lambert, phong, blinn-phong, gl, none"));
-  for (const std::string& s : options.shading)
-    layout.shading.push_back(parse_or_throw("--shading", s, parse_shading_model, "flat, gouraud, phong"));
-  validate_scene(scene);
-  std::vector<std::string> warnings = scene.warnings;
-  for (LightingModel lighting : layout.lighting) {
-    RenderSettings row = settings;
-    row.lighting = lighting;
-    for (std::string& w : lighting_warnings(scene, row))
-      if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(std::move(w));
-  }
-  for (const std::string& w : warnings) std::fprintf(stderr, "shadelab: warning: %s\n", printable(w, 300).c_str());
-  const Image sheet = make_comparison_sheet(scene, settings, layout);
-  write_image(options.output, sheet, encode_settings(settings));
-  std::printf("shadelab: wrote %s (%zu x %zu renders of %s)\n", absolute(options.output).c_str(),
-              layout.lighting.size(), layout.shading.size(), options.scene.c_str());
-  return 0;
-}
+// sheet_command is in compare_command.cpp: a comparison along the lighting and shading axes.
 
 namespace {
 

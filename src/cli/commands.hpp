@@ -110,4 +110,10 @@ int guarded(const char* command, Body&& body) {
   }
 }
 
+// An output path a user gave: required, a known image extension, and never a device, FIFO or directory
+// (InputError otherwise, before any work is done).
+void check_output_path(const std::string& output);
+// InputError when `output` is, by any name, one of the scene's input files (scene, models, textures).
+void check_output_is_not_an_input(const std::string& output, const Scene& scene);
+
 }  // namespace shadelab::cli
