@@ -1,4 +1,5 @@
 // cli/diff_command.cpp — `shadelab diff A B`: how far apart two pictures are, in numbers and in false colour.
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 
@@ -18,8 +19,8 @@ int diff_command(const DiffOptions& options) {
     throw InputError({}, "--tolerance", "expected a finite number of 0 or more (0..1 scale)");
   const Image a = read_image(options.a), b = read_image(options.b);
   if (a.width != b.width || a.height != b.height)
-    throw InputError(options.b, "", fmt::format("the images differ in size: {} is {}x{}, {} is {}x{}", options.a, a.width,
-                                                a.height, options.b, b.width, b.height));
+    throw InputError(options.b, "", fmt::format("the images differ in size: this one is {}x{}, {} is {}x{}", b.width, b.height,
+                                                std::filesystem::path(options.a).filename().string(), a.width, a.height));
   const ImageDifference d = compare_images(a, b, options.tolerance);
   const double p = psnr(d.rmse);
   if (options.scale && !(*options.scale > 0.0f && std::isfinite(*options.scale)))

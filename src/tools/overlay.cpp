@@ -15,7 +15,7 @@
 #include "shadelab/render/render.hpp"
 #include "shadelab/render/renderer.hpp"
 #include "shadelab/shading/lighting.hpp"
-#include "shadelab/tools/sheet.hpp"
+#include "shadelab/tools/text.hpp"
 #include "shadelab/tools/terms.hpp"
 
 namespace shadelab {
@@ -163,7 +163,7 @@ void draw_arrow(Image& image, const Projector& camera, Vec3 p, Vec3 direction, f
   for (const float turn : {1.0f, -1.0f})
     draw_line(image, seg->b, seg->b + head * (0.9f * back + 0.45f * turn * side), colour, 1.5f);
   const Vec2 at = seg->b - 6.0f * back;
-  draw_label(image, static_cast<int>(at.x) - 3, static_cast<int>(at.y) - 4, label.c_str(), 1, colour);
+  draw_text(image, static_cast<int>(at.x) - 4, static_cast<int>(at.y) - 7, label, 12, colour);
 }
 
 // ---- the scene's parts -----------------------------------------------------------------------------------
@@ -249,7 +249,7 @@ void draw_lights(Image& image, const Scene& scene, const Projector& camera) {
       }
       draw_line(image, c - Vec2(4.0f, 0.0f), c + Vec2(4.0f, 0.0f), overlay_colour::light, 1.5f);
       draw_line(image, c - Vec2(0.0f, 4.0f), c + Vec2(0.0f, 4.0f), overlay_colour::light, 1.5f);
-      draw_label(image, static_cast<int>(c.x) + 8, static_cast<int>(c.y) - 10, fmt::format("L{}", i).c_str(), 1,
+      draw_text(image, static_cast<int>(c.x) + 8, static_cast<int>(c.y) - 12, fmt::format("L{}", i), 12,
                  overlay_colour::light);
     }
     if (light.spot_cos_cutoff <= -1.0f) continue;
