@@ -61,7 +61,7 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.height) s.height = *o.height;
   if (o.threads) s.threads = *o.threads;
   if (o.lighting)
-    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none");
+    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, toon, gooch");
   if (o.shading) s.shading = parse_or_throw("--shading", *o.shading, parse_shading_model, "flat, gouraud, phong");
   if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path");
   if (o.cull) s.cull = parse_or_throw("--cull", *o.cull, parse_cull_mode, "none, back");
@@ -89,6 +89,7 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
     s.samples = *o.samples;
   }
   if (o.transparent) s.transparent = *o.transparent;
+  apply_npr_overrides(o.npr, s);
 }
 
 std::optional<ViewDirection> view_direction(const ViewOptions& view) {
@@ -292,7 +293,7 @@ int sheet_command(const SheetOptions& options) {
   settings.height = options.cell_height;
   SheetLayout layout;
   for (const std::string& l : options.lighting)
-    layout.lighting.push_back(parse_or_throw("--lighting", l, parse_lighting_model, "lambert, phong, blinn-phong, gl, none"));
+    layout.lighting.push_back(parse_or_throw("--lighting", l, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, toon, gooch"));
   for (const std::string& s : options.shading)
     layout.shading.push_back(parse_or_throw("--shading", s, parse_shading_model, "flat, gouraud, phong"));
   validate_scene(scene);

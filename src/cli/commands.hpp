@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/npr_options.hpp"
 #include "shadelab/core/error.hpp"
 #include "shadelab/core/math.hpp"
 #include "shadelab/scene/framing.hpp"
@@ -30,6 +31,7 @@ struct SettingsOverrides {
   std::optional<Vec3> ambient, background;
   std::optional<bool> local_viewer, two_sided;
   std::optional<float> exposure;
+  NprOverrides npr;  // --bands, --rim, --outline ... (npr_options.hpp)
 };
 
 // Applies `overrides` to `settings`; throws InputError naming the flag for a bad value.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/npr_flags.hpp"
 #include "shadelab/scene/settings.hpp"
 
 namespace {
@@ -51,8 +52,8 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
   using shadelab::kMaxImageSide;
   optional_option(app, "--width", s.width, "image width in pixels")->check(CLI::Range(1, kMaxImageSide));
   optional_option(app, "--height", s.height, "image height in pixels")->check(CLI::Range(1, kMaxImageSide));
-  optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit)")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
+  optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit), toon, gooch")
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
   optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster) or path (path-traced reference)")
@@ -89,6 +90,7 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
       ->check(CLI::Range(1, shadelab::kMaxSamples));
   app.add_flag_function("--transparent,!--opaque", [&s](std::int64_t n) { s.transparent = n > 0; },
                         "alpha 0 where nothing was hit (PNG RGBA, EXR); not for .ppm or .pfm");
+  shadelab::cli::add_npr_flags(app, s.npr);
 }
 
 }  // namespace
@@ -131,7 +133,7 @@ int main(int argc, char** argv) {
   sheet_cmd->add_option("scene", sheet.scene, "a scene file, model or built-in name (default: showcase)");
   sheet_cmd->add_option("-o,--out", sheet.output, "output image")->required();
   sheet_cmd->add_option("--rows", sheet.lighting, "lighting models, one row each")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
   sheet_cmd->add_option("--columns", sheet.shading, "shading models, one column each")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   sheet_cmd->add_option("--cell-width", sheet.cell_width, "width of one render")->check(CLI::Range(16, 4096));

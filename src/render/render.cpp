@@ -28,6 +28,18 @@ void validate_settings(const RenderSettings& s) {
   if (s.samples_per_pixel < 1 || s.max_depth < 1)
     fail(fmt::format("the path tracer needs at least 1 sample per pixel and a depth of 1; got spp {}, max_depth {}",
                      s.samples_per_pixel, s.max_depth));
+  if (s.toon_bands < 1 || s.toon_bands > kMaxToonBands)
+    fail(fmt::format("toon bands {} is out of range; expected 1..{}", s.toon_bands, kMaxToonBands));
+  if (s.outline.width < 1 || s.outline.width > kMaxOutlineWidth || !(s.outline.crease_angle >= 0.0f) ||
+      !(s.outline.crease_angle <= 180.0f) || !is_finite(s.outline.colour))
+    fail(fmt::format("the outline needs a width of 1..{} pixels, a crease angle of 0..180 degrees and a finite colour",
+                     kMaxOutlineWidth));
+  if (s.backend == Backend::path && s.outline.enabled)
+    fail("the outline is drawn by the raster and ray back ends; the path tracer has none (use --backend ray)");
+  if (s.backend == Backend::path && s.path_brdf == PathBrdf::lecture &&
+      (s.lighting == LightingModel::toon || s.lighting == LightingModel::gooch))
+    fail(fmt::format("the path tracer's lecture BRDF takes lambert, phong, blinn-phong or gl, not {}: {} is a display "
+                     "model, not a reflectance", to_string(s.lighting), to_string(s.lighting)));
   if (supersampling_grid(s.samples) == 0)
     fail(fmt::format("samples {} is not a perfect square; expected 1, 4, 9, 16, ... up to {}", s.samples, kMaxSamples));
   const long long side = grid_side(s), big_w = side * s.width, big_h = side * s.height;

@@ -12,10 +12,13 @@
 #include <tuple>
 
 #include "shadelab/core/error.hpp"
+#include "shadelab/image/outline.hpp"
 #include "shadelab/raster/raster.hpp"
+#include "shadelab/raster/surface_buffer.hpp"
 #include "shadelab/ray/accelerator.hpp"
 #include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/ray/ray_caster.hpp"
+#include "shadelab/ray/surface_buffer.hpp"
 #include "shadelab/ray/world.hpp"
 #include "shadelab/render/render.hpp"
 #include "shadelab/shading/texture.hpp"
@@ -154,6 +157,16 @@ struct Renderer::Prepared {
     }
     return {};
   }
+
+  // The outline pass (image/outline.hpp) over the finished picture, from the back end's own depth and
+  // normals at the picture's pixel centres (one sample per pixel, whatever `samples` is).
+  void draw_outline(Image& image, const RenderSettings& settings) {
+    const SurfaceBuffer surface = settings.backend == Backend::raster
+                                      ? raster_surface_buffer(*scene, settings)
+                                      : ray_surface_buffer(*scene, settings, world_geometry(settings));
+    const OutlineSettings& o = settings.outline;
+    draw_lines(image, widen_edges(edge_pixels(surface, o.crease_angle), image.width, image.height, o.width), o.colour);
+  }
 };
 
 Renderer::Renderer(Scene scene) : p_(std::make_unique<Prepared>()) {
@@ -217,12 +230,18 @@ void Renderer::prepare(const RenderSettings& settings) {
 Image Renderer::render(const RenderSettings& settings) {
   validate_settings(settings);
   const int s = grid_side(settings);
-  if (s == 1) return p_->render_once(settings);
-  RenderSettings big = settings;
-  big.width *= s;
-  big.height *= s;
-  big.samples = 1;
-  return downsample(p_->render_once(big), s);
+  Image image;
+  if (s == 1) {
+    image = p_->render_once(settings);
+  } else {
+    RenderSettings big = settings;
+    big.width *= s;
+    big.height *= s;
+    big.samples = 1;
+    image = downsample(p_->render_once(big), s);
+  }
+  if (settings.outline.enabled) p_->draw_outline(image, settings);
+  return image;
 }
 
 }  // namespace shadelab

@@ -50,16 +50,35 @@ Camera parse_camera(const JsonNode& node) {
   return camera;
 }
 
+// "outline": true, a width in pixels, or {"width": 2, "crease_angle": 40, "color": [0, 0, 0]}.
+OutlineSettings parse_outline(const JsonNode& node) {
+  OutlineSettings o;
+  if (node.raw().is_boolean()) {
+    o.enabled = node.boolean();
+    return o;
+  }
+  o.enabled = true;
+  if (node.raw().is_number()) {
+    o.width = static_cast<int>(node.integer_in(1, kMaxOutlineWidth));
+    return o;
+  }
+  node.expect_object({"width", "crease_angle", "color"}, "the outline");
+  if (auto v = node.find("width")) o.width = static_cast<int>(v->integer_in(1, kMaxOutlineWidth));
+  if (auto v = node.find("crease_angle")) o.crease_angle = v->number_in(0.0f, 180.0f);
+  if (auto v = node.find("color")) o.colour = v->color();
+  return o;
+}
+
 RenderSettings parse_settings(const JsonNode& node) {
   node.expect_object({"width", "height", "lighting", "shading", "backend", "ambient", "background", "local_viewer",
                       "two_sided", "cull", "exposure", "output", "shadows", "spp", "seed", "max_depth", "samples",
-                      "transparent", "path_brdf"},
+                      "transparent", "path_brdf", "bands", "rim", "outline"},
                      "the settings");
   RenderSettings s;
   if (auto v = node.find("width")) s.width = static_cast<int>(v->integer_in(1, kMaxImageSide));
   if (auto v = node.find("height")) s.height = static_cast<int>(v->integer_in(1, kMaxImageSide));
   // The names come from settings.cpp, so the file and the command line accept the same words.
-  if (auto v = node.find("lighting")) s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl", "none"}));
+  if (auto v = node.find("lighting")) s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
   if (auto v = node.find("shading")) s.shading = *parse_shading_model(v->one_of({"flat", "gouraud", "phong"}));
   if (auto v = node.find("backend")) s.backend = *parse_backend(v->one_of({"raster", "ray", "path"}));
   if (auto v = node.find("ambient")) s.ambient = v->color();
@@ -81,6 +100,10 @@ RenderSettings parse_settings(const JsonNode& node) {
       v->fail(fmt::format("expected a perfect square (1, 4, 9, 16, ...), got {}", s.samples));
   }
   if (auto v = node.find("transparent")) s.transparent = v->boolean();
+  // The toon model's bands and rim, and the outline pass.
+  if (auto v = node.find("bands")) s.toon_bands = static_cast<int>(v->integer_in(1, kMaxToonBands));
+  if (auto v = node.find("rim")) s.toon_rim = v->boolean();
+  if (auto v = node.find("outline")) s.outline = parse_outline(*v);
   return s;
 }
 
@@ -133,7 +156,10 @@ void parse_materials(const JsonNode& node, SceneParse& parse) {
 Scene parse_scene_json(const std::string& text, const std::string& path) {
   const nlohmann::json document = json::parse_document(text, path);
   const json::JsonNode root(document, "", path);
-  root.expect_object({"camera", "settings", "materials", "lights", "objects"}, "a scene");
+  root.expect_object({"camera", "settings", "materials", "lights", "objects", "description", "command"}, "a scene");
+  // What the scene shows and the command that shows it, for `shadelab scenes`: text, not rendering input.
+  for (const char* key : {"description", "command"})
+    if (auto v = root.find(key)) v->string();
 
   Scene scene;
   scene.name = path;

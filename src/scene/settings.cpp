@@ -9,11 +9,13 @@ namespace {
 template <class Enum, std::size_t N>
 using Names = std::array<std::pair<Enum, std::string_view>, N>;
 
-constexpr Names<LightingModel, 5> kLighting{{{LightingModel::lambert, "lambert"},
+constexpr Names<LightingModel, 7> kLighting{{{LightingModel::lambert, "lambert"},
                                              {LightingModel::phong, "phong"},
                                              {LightingModel::blinn_phong, "blinn-phong"},
                                              {LightingModel::gl, "gl"},
-                                             {LightingModel::none, "none"}}};
+                                             {LightingModel::none, "none"},
+                                             {LightingModel::toon, "toon"},
+                                             {LightingModel::gooch, "gooch"}}};
 constexpr Names<ShadingModel, 3> kShading{
     {{ShadingModel::flat, "flat"}, {ShadingModel::gouraud, "gouraud"}, {ShadingModel::phong, "phong"}}};
 constexpr Names<Backend, 3> kBackend{{{Backend::raster, "raster"}, {Backend::ray, "ray"}, {Backend::path, "path"}}};

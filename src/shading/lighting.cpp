@@ -77,6 +77,8 @@ ShadingContext make_shading_context(const Scene& scene, const RenderSettings& se
   c.local_viewer = settings.local_viewer;
   c.orthographic = scene.camera.orthographic();
   c.two_sided = settings.two_sided;
+  c.toon_bands = settings.toon_bands;
+  c.toon_rim = settings.toon_rim;
   return c;
 }
 
@@ -102,6 +104,25 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
   return shade_side(context, position, n, colours_of(material), visibility);
 }
 
+namespace {
+
+// gooch (lighting.hpp): L = Le + gooch_tone(ρd, N·L) + f·ρs·max(N·H, 0)^n from the first light alone. A
+// shadowed key light (visibility v) takes the tone toward k_cool, t = v·(1 + N·L)/2, and the highlight v·S.
+Vec3 shade_gooch(const ShadingContext& context, Vec3 position, Vec3 n, Vec3 v, const SurfaceColours& m,
+                 std::span<const float> visibility) {
+  if (context.lights.empty()) return m.emission;
+  const LightIncidence in = light_incidence(context.lights.front(), position);
+  const float visible = visibility.empty() ? 1.0f : visibility.front();
+  const float n_dot_l = glm::dot(n, in.to_light);
+  const float shadowed_n_dot_l = visible < 1.0f ? visible * (1.0f + n_dot_l) - 1.0f : n_dot_l;
+  Vec3 colour = m.emission + gooch_tone(m.diffuse, shadowed_n_dot_l);
+  if (n_dot_l > 0.0f && visible > 0.0f)  // f = 0 where N·L ≤ 0
+    colour += visible * blinn_phong_specular(n, half_vector(in.to_light, v), m.shininess) * m.specular;
+  return colour;
+}
+
+}  // namespace
+
 Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceColours& m,
                 std::span<const float> visibility) {
   // GL_LIGHTING disabled: the current colour, unlit (OpenGL 2.1 §2.14: "the color is ... the current color").
@@ -111,6 +132,8 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
   const Vec3 to_eye = context.eye - position;
   const float eye_distance = glm::length(to_eye);
   const Vec3 v = true_view && eye_distance > 0.0f ? to_eye / eye_distance : context.infinite_view;
+  if (context.model == LightingModel::gooch) return shade_gooch(context, position, n, v, m, visibility);
+  const bool toon = context.model == LightingModel::toon;
 
   // Le + ρa·A
   Vec3 colour = m.emission + m.ambient * context.global_ambient;
@@ -126,13 +149,19 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
       continue;
     }
     const float n_dot_l = glm::dot(n, in.to_light);
-    const Vec3 diffuse = lambert_cosine(n, in.to_light) * m.diffuse * light.diffuse;
+    const float cosine = toon ? toon_band(n_dot_l, context.toon_bands) : lambert_cosine(n, in.to_light);
+    const Vec3 diffuse = cosine * m.diffuse * light.diffuse;
     Vec3 specular_term(0.0f);
     if (n_dot_l > 0.0f) {  // f = 0 where N·L ≤ 0
       float specular = 0.0f;
       switch (context.model) {
         case LightingModel::lambert:
-        case LightingModel::none: break;
+        case LightingModel::none:
+        case LightingModel::gooch: break;
+        case LightingModel::toon:
+          specular = toon_highlight(glm::dot(n, half_vector(in.to_light, v)), m.shininess);
+          if (context.toon_rim) specular += toon_rim(glm::dot(n, v), n_dot_l);
+          break;
         case LightingModel::phong: specular = phong_specular(n, in.to_light, v, m.shininess); break;
         case LightingModel::blinn_phong:
         case LightingModel::gl: specular = blinn_phong_specular(n, half_vector(in.to_light, v), m.shininess); break;

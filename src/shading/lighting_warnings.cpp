@@ -64,6 +64,17 @@ std::vector<std::string> lighting_warnings(const Scene& scene, const RenderSetti
                                   "the gl model renders it as given", i, gl->spot_exponent));
     }
   }
+  // Gooch's model has one light direction: the first enabled light's (lighting.hpp).
+  if (settings.lighting == LightingModel::gooch) {
+    std::vector<std::size_t> enabled;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+      if (scene.lights[i].enabled) enabled.push_back(i);
+    if (enabled.empty())
+      out.push_back("the gooch model needs a light for its tones; with none enabled only emission shows");
+    else if (enabled.size() > 1)
+      out.push_back(fmt::format("the gooch model is driven by one light: lights[{}], the first enabled one; the other {} "
+                                "enabled lights are left out", enabled.front(), enabled.size() - 1));
+  }
   // OpenGL's limit is the lights' own, whatever model lights with them.
   const auto enabled_gl = std::count_if(scene.lights.begin(), scene.lights.end(), [](const Light& light) {
     return light.enabled && std::holds_alternative<GlLight>(light.source);

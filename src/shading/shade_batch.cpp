@@ -152,7 +152,9 @@ HWY_INLINE void ShadeLanes(D d, const Uniforms& u, const Lanes& in) {
     V spec = zero;
     switch (u.model) {
       case LightingModel::lambert:
-      case LightingModel::none: break;
+      case LightingModel::none:
+      case LightingModel::toon:    // toon and gooch never get here: shade_batch() lights them point by point
+      case LightingModel::gooch: break;
       case LightingModel::phong: {
         // max(R·V, 0)^n with R = 2(N·L)N − L
         const V two_ndl = hn::Mul(hn::Set(d, 2.0f), n_dot_l);
@@ -277,6 +279,22 @@ void shade_batch(const ShadingContext& context, const PointBatch& points, const 
     std::fill_n(out.r.begin(), count, c.r);
     std::fill_n(out.g.begin(), count, c.g);
     std::fill_n(out.b.begin(), count, c.b);
+    return;
+  }
+
+  // The non-photorealistic models through the scalar shade_side(), point by point: their steps and
+  // thresholds (a band edge, the highlight's disc) must fall exactly where shade()'s do, which a vector
+  // power that differs from std::pow in the last bits would not promise.
+  if (context.model == LightingModel::toon || context.model == LightingModel::gooch) {
+    const std::size_t light_count = context.lights.size();
+    std::vector<float> seen(visibility.empty() ? 0 : light_count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const bool flip = context.two_sided && !points.front_facing.empty() && points.front_facing[k] == 0;
+      const Vec3 n(points.nx[k], points.ny[k], points.nz[k]);
+      for (std::size_t i = 0; i < seen.size(); ++i) seen[i] = visibility[i * count + k];
+      const Vec3 c = shade_side(context, Vec3(points.px[k], points.py[k], points.pz[k]), flip ? -n : n, m, seen);
+      out.r[k] = c.r, out.g[k] = c.g, out.b[k] = c.b;
+    }
     return;
   }
 

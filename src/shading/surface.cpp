@@ -71,8 +71,13 @@ SplitColour shade_split(const ShadingContext& context, Vec3 position, Vec3 norma
   SurfaceColours reflected = colours, rest = colours;
   reflected.specular = reflected.emission = Vec3(0.0f);
   rest.ambient = rest.diffuse = Vec3(0.0f);
-  return SplitColour{shade_side(context, position, normal, reflected, visibility),
-                     shade_side(context, position, normal, rest, visibility)};
+  const Vec3 modulated = shade_side(context, position, normal, reflected, visibility);
+  const Vec3 added = shade_side(context, position, normal, rest, visibility);
+  if (context.model != LightingModel::gooch) return SplitColour{modulated, added};
+  // Gooch's tones are affine in ρd, k = (0, 0, b)·(1 − t) + (y, y, 0)·t + ρd·(α(1 − t) + βt): the constant
+  // part is in both halves, and only the ρd part is the texel's to multiply.
+  const Vec3 constant = shade_side(context, position, normal, SurfaceColours{Vec3(0.0f), Vec3(0.0f), Vec3(0.0f), Vec3(0.0f), colours.shininess}, visibility);
+  return SplitColour{modulated - constant, added};
 }
 
 namespace {

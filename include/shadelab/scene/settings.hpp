@@ -12,8 +12,9 @@
 namespace shadelab {
 
 // `none` is OpenGL with GL_LIGHTING disabled: the material's diffuse colour (times the vertex colour and
-// the diffuse texel), unlit and clamped to [0,1].
-enum class LightingModel { lambert, phong, blinn_phong, gl, none };
+// the diffuse texel), unlit and clamped to [0,1]. `toon` and `gooch` are the non-photorealistic models
+// (cel shading; Gooch et al. 1998's cool-to-warm tones), formulas in shading/lighting.hpp.
+enum class LightingModel { lambert, phong, blinn_phong, gl, none, toon, gooch };
 
 // The models that follow OpenGL to the letter (gl, and none): each lit colour clamped to [0,1], and flat
 // shading taking the colour of the provoking (last) vertex.
@@ -28,6 +29,15 @@ enum class PathBrdf { physical, lecture };
 // What the ray back ends find triangles with: Embree where this build has it (automatic), else the
 // project's own BVH; `bvh` is always there.
 enum class Accelerator { automatic, embree, bvh };
+
+// Silhouette and crease lines drawn over the picture (render/outline.hpp), from the depth and normal each
+// pixel centre sees — the rasterizer's buffers or the ray caster's primary hits, by the same rule.
+struct OutlineSettings {
+  bool enabled = false;
+  int width = 1;              // pixels: each edge pixel grows to a width × width square
+  float crease_angle = 40.0f; // degrees: neighbouring normals further apart than this are a crease
+  Vec3 colour{0.0f};          // linear RGB (black)
+};
 
 struct RenderSettings {
   int width = 800;
@@ -59,7 +69,15 @@ struct RenderSettings {
   // Coverage in Image::alpha: 0 where the camera saw nothing, 1 where it saw the scene, fractions on
   // anti-aliased edges (whose colour is then the covered part's, not premultiplied).
   bool transparent = false;
+  // toon: the lit steps of the cosine (1 = a hard terminator) and the rim highlight.
+  int toon_bands = 4;
+  bool toon_rim = false;
+  OutlineSettings outline;
 };
+
+// The most toon bands, and the widest outline in pixels, a render accepts.
+inline constexpr int kMaxToonBands = 64;
+inline constexpr int kMaxOutlineWidth = 64;
 
 // How an image rendered with `settings` is written: its exposure and its output encoding.
 inline EncodeSettings encode_settings(const RenderSettings& settings) {

@@ -21,8 +21,18 @@
 //   none         L = ρd, clamped to [0,1]: OpenGL with GL_LIGHTING disabled (the current colour, unlit)
 // with f = 1 where N·L > 0 and 0 elsewhere. So `gl` is `blinn-phong` with OpenGL's clamp and viewer
 // conventions, and a legacy OpenGL light (diffuse 1) gives the same picture under every model.
+//
+// The two non-photorealistic models (terms below, under "non-photorealistic models"):
+//   toon   the same sum with the cosine in steps and a hard highlight:
+//          L = Le + ρa·A + Σ att·spot·(ρa·a_l + ρd·B(N·L)·d_l + f·ρs·(T(N·H) + rim)·s_l)
+//          B = toon_band, T = toon_highlight, rim = toon_rim (with settings.toon_rim only)
+//   gooch  Gooch et al. 1998, driven by the FIRST enabled light alone (the key light; the others are
+//          left out, and neither distance, cone nor colour dims it — the tones are display colours):
+//          L = Le + gooch_tone(ρd, N·L) + f·ρs·max(N·H, 0)^n; no light: L = Le.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <span>
 #include <string>
 #include <vector>
@@ -61,6 +71,8 @@ struct ShadingContext {
   bool local_viewer = false; // read by the gl model only; the others always use the true view vector
   bool orthographic = false; // an orthographic camera's eye is at infinity: V = infinite_view everywhere
   bool two_sided = false;
+  int toon_bands = 4;     // toon: lit steps of the cosine
+  bool toon_rim = false;  // toon: the rim highlight
 };
 
 ShadingContext make_shading_context(const Scene& scene, const RenderSettings& settings,
@@ -106,6 +118,50 @@ inline float spot_factor(const ShadingLight& light, Vec3 to_light) {
   const float cos_alpha = glm::dot(-to_light, light.spot_direction);
   if (cos_alpha < light.spot_cos_cutoff) return 0.0f;
   return std::pow(glm::max(cos_alpha, 0.0f), light.spot_exponent);
+}
+
+// ---- non-photorealistic models: the toon (cel) terms and Gooch's tones -------------------------
+
+// Toon diffuse: the cosine in `bands` lit steps, B = ⌈bands·max(N·L, 0)⌉ / bands — 0 where N·L ≤ 0 (the
+// terminator stays where Lambert's is), 1/bands just past it, 1 where N·L > (bands − 1)/bands.
+inline float toon_band(float cos_theta, int bands) {
+  if (!(cos_theta > 0.0f)) return 0.0f;
+  const float steps = static_cast<float>(bands);
+  return std::min(std::ceil(cos_theta * steps), steps) / steps;
+}
+
+// Toon highlight: Blinn-Phong's term thresholded, T = 1 where max(N·H, 0)^n ≥ ½, else 0 — a disc of one
+// colour whose edge is Blinn-Phong's half-intensity contour.
+inline constexpr float kToonHighlightThreshold = 0.5f;
+inline float toon_highlight(float n_dot_h, float shininess) {
+  return std::pow(std::max(n_dot_h, 0.0f), shininess) >= kToonHighlightThreshold ? 1.0f : 0.0f;
+}
+
+// Toon rim: 1 on the lit side (N·L > 0) where the surface turns away from the viewer, N·V ≤ 0.3 (the
+// normal more than 72.5° from V), else 0 — a bright band along the lit part of the silhouette.
+inline constexpr float kToonRimCosine = 0.3f;
+inline float toon_rim(float n_dot_v, float n_dot_l) {
+  return n_dot_l > 0.0f && n_dot_v <= kToonRimCosine ? 1.0f : 0.0f;
+}
+
+// Gooch et al. 1998, "A Non-Photorealistic Lighting Model for Automatic Technical Illustration", with the
+// paper's defaults b = 0.4, y = 0.4, α = 0.2, β = 0.6.
+struct GoochParams {
+  float blue = 0.4f;    // b: the cool tone's blue
+  float yellow = 0.4f;  // y: the warm tone's yellow
+  float alpha = 0.2f;   // α: how much of ρd the cool tone keeps
+  float beta = 0.6f;    // β: how much of ρd the warm tone keeps
+};
+// k_cool = (0, 0, b) + α·kd
+inline Vec3 gooch_cool(Vec3 kd, const GoochParams& p = {}) { return Vec3(0.0f, 0.0f, p.blue) + p.alpha * kd; }
+// k_warm = (y, y, 0) + β·kd
+inline Vec3 gooch_warm(Vec3 kd, const GoochParams& p = {}) { return Vec3(p.yellow, p.yellow, 0.0f) + p.beta * kd; }
+// The blend weight t = (1 + N·L)/2: 0 facing away from the light, ½ at the terminator, 1 facing it.
+inline float gooch_weight(float n_dot_l) { return 0.5f * (1.0f + n_dot_l); }
+// I = t·k_warm + (1 − t)·k_cool
+inline Vec3 gooch_tone(Vec3 kd, float n_dot_l, const GoochParams& p = {}) {
+  const float t = gooch_weight(n_dot_l);
+  return t * gooch_warm(kd, p) + (1.0f - t) * gooch_cool(kd, p);
 }
 
 // The direction toward the light (unit) and att·spot at point p.

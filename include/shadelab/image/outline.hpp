@@ -1,0 +1,52 @@
+// shadelab/image/outline.hpp — silhouette and crease lines from what each pixel centre sees.
+//
+// Owns: the edge rule and the drawing of the lines. The buffers it reads are filled by the back ends —
+// the rasterizer from its depth buffer and a face-normal pass, the ray caster from its primary hits
+// (raster_surface_buffer, ray_surface_buffer) — so that both draw the same lines by the same rule.
+//
+// The rule, between each pixel p and its right and lower neighbours q (depth d = window z in [0, 1],
+// which is affine across a plane on screen under both projections, so a plane has equal steps):
+//   silhouette  one of p, q sees the scene and the other does not            → the one that sees it
+//               both see it and the step |d_q − d_p| is more than twice the steps on either side of the
+//               pair (|d_p − d_p−1|, |d_q+1 − d_q|) and above 1e-6            → the nearer of the two
+//   crease      otherwise, both see it and their face normals are more than the crease angle apart
+//               (N_p·N_q < cos θ)                                                → p
+// Each edge pixel then grows to a width × width square (offsets −⌊(w−1)/2⌋ … ⌊w/2⌋), and the lines are
+// painted in the outline's colour (alpha 1 where the picture has coverage).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "shadelab/core/math.hpp"
+#include "shadelab/image/image.hpp"
+
+namespace shadelab {
+
+// What each pixel centre sees: the window depth of the nearest surface (1 where nothing) and its unit
+// face normal (world space; zero where nothing).
+struct SurfaceBuffer {
+  int width = 0;
+  int height = 0;
+  std::vector<float> depth;
+  std::vector<Vec3> normal;
+
+  SurfaceBuffer() = default;
+  SurfaceBuffer(int w, int h)
+      : width(w), height(h), depth(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 1.0f),
+        normal(depth.size(), Vec3(0.0f)) {}
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+  }
+  bool covered(std::size_t i) const { return depth[i] < 1.0f; }
+};
+
+// 1 on each edge pixel before the width is applied (the rule above), 0 elsewhere.
+std::vector<std::uint8_t> edge_pixels(const SurfaceBuffer& surface, float crease_angle_degrees);
+// The edge pixels grown to width × width squares.
+std::vector<std::uint8_t> widen_edges(const std::vector<std::uint8_t>& edges, int image_width, int image_height,
+                                      int width);
+// Paints `colour` on every pixel of `mask` (alpha 1 there where the image has coverage).
+void draw_lines(Image& image, const std::vector<std::uint8_t>& mask, Vec3 colour);
+
+}  // namespace shadelab
