@@ -72,7 +72,8 @@ add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp src/cli/npr_op
 set_target_properties(shadelab_cli PROPERTIES OUTPUT_NAME shadelab)
 target_include_directories(shadelab_cli PRIVATE src)
 target_link_libraries(shadelab_cli PRIVATE shadelab CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_definitions(shadelab_cli PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(shadelab_cli PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}"
+                                                SHADELAB_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/scenes")
 shadelab_warnings(shadelab_cli)
 
 if(SHADELAB_BUILD_TESTS)

@@ -9,6 +9,8 @@ install(TARGETS shadelab ${modules} EXPORT shadelabTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/shadelab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The scene library (scenes/lecture/...), found by the binary at BIN/../share/shadelab/scenes.
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/shadelab/scenes)
 install(EXPORT shadelabTargets NAMESPACE shadelab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shadelab)
 configure_package_config_file(cmake/shadelabConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/shadelabConfig.cmake

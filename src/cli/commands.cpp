@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/lecture_scenes.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -114,7 +115,8 @@ std::optional<UpAxis> up_axis(const std::optional<std::string>& up) {
 
 }  // namespace
 
-Scene load_viewed_scene(const std::string& name, const ViewOptions& view, const SettingsOverrides& overrides) {
+Scene load_viewed_scene(const std::string& requested, const ViewOptions& view, const SettingsOverrides& overrides) {
+  const std::string name = resolve_scene_name(requested);  // a library name such as lecture/inverse-square
   const std::optional<ViewDirection> direction = view_direction(view);
   const bool model = !is_builtin_scene(name) && is_model_file(name);
   if (view.camera_from_file) {
@@ -286,7 +288,7 @@ int render_command(const RenderOptions& options) {
 
 int sheet_command(const SheetOptions& options) {
   check_output_path(options.output);
-  Scene scene = load_any(options.scene);
+  Scene scene = load_any(resolve_scene_name(options.scene));
   RenderSettings settings = scene.settings;
   apply_overrides(options.settings, settings);
   settings.width = options.cell_width;
@@ -402,6 +404,7 @@ int bench_command(const BenchOptions& options) {
 int scenes_command() {
   for (const std::string& name : builtin_scene_names())
     std::printf("%-10s %s\n", name.c_str(), builtin_scene_description(name).c_str());
+  print_library_scenes();
   return 0;
 }
 

@@ -6,8 +6,8 @@
 namespace shadelab {
 namespace {
 
-constexpr float kJumpFactor = 2.0f;   // a step this many times its neighbours' is a discontinuity
-constexpr float kMinJump = 1e-6f;     // below this a step is rounding, not a discontinuity
+constexpr float kJumpFactor = 2.0f;     // a step of w this many times its neighbours' is a discontinuity...
+constexpr float kMinRelativeJump = 0.01f;  // ...where the depths differ by more than this fraction
 
 // The pair (a, b) — b one step past a along a row or column — and the pixels one step before a and past
 // b (or none at the image's border, `before`/`after` < 0).
@@ -16,15 +16,19 @@ struct Pair {
   long before, after;
 };
 
-// Whether the depth steps from a to b by more than twice the steps beside the pair.
+// w: 1/z under perspective, z under an orthographic camera — affine across a plane on screen.
+float affine_depth(const SurfaceBuffer& s, std::size_t i) { return s.perspective ? 1.0f / s.depth[i] : s.depth[i]; }
+
+// Whether the depth jumps from a to b: by more than 1%, and by a step of w more than twice those beside.
 bool depth_jumps(const SurfaceBuffer& s, const Pair& p) {
-  const float step = std::abs(s.depth[p.b] - s.depth[p.a]);
-  if (!(step > kMinJump)) return false;
+  const float za = s.depth[p.a], zb = s.depth[p.b];
+  if (!(std::abs(zb - za) > kMinRelativeJump * std::min(za, zb))) return false;
+  const float step = std::abs(affine_depth(s, p.b) - affine_depth(s, p.a));
   float beside = 0.0f;
   if (p.before >= 0 && s.covered(static_cast<std::size_t>(p.before)))
-    beside = std::max(beside, std::abs(s.depth[p.a] - s.depth[static_cast<std::size_t>(p.before)]));
+    beside = std::max(beside, std::abs(affine_depth(s, p.a) - affine_depth(s, static_cast<std::size_t>(p.before))));
   if (p.after >= 0 && s.covered(static_cast<std::size_t>(p.after)))
-    beside = std::max(beside, std::abs(s.depth[static_cast<std::size_t>(p.after)] - s.depth[p.b]));
+    beside = std::max(beside, std::abs(affine_depth(s, static_cast<std::size_t>(p.after)) - affine_depth(s, p.b)));
   return step > kJumpFactor * beside;
 }
 

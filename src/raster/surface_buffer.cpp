@@ -51,8 +51,16 @@ SurfaceBuffer raster_surface_buffer(const Scene& scene, const RenderSettings& se
     options.first_primitive_id += static_cast<std::uint32_t>(mesh.triangle_count());
   }
 
-  SurfaceBuffer out(settings.width, settings.height);
-  out.depth = target.depth;
+  // Window depth back to eye-space depth: z_win = (z_ndc + 1)/2 with z_ndc = (f + n)/(f − n) − 2fn/((f − n)z)
+  // under gluPerspective, and z_ndc = (2z − f − n)/(f − n) under glOrtho.
+  const bool perspective = !scene.camera.orthographic();
+  const float n = scene.camera.near, f = scene.camera.far;
+  SurfaceBuffer out(settings.width, settings.height, perspective);
+  for (std::size_t i = 0; i < target.depth.size(); ++i) {
+    const float z_win = target.depth[i];
+    if (!(z_win < 1.0f)) continue;
+    out.depth[i] = perspective ? f * n / (f - z_win * (f - n)) : n + z_win * (f - n);
+  }
   out.normal = target.colour.pixels;
   return out;
 }

@@ -5,9 +5,7 @@
 namespace shadelab {
 
 SurfaceBuffer ray_surface_buffer(const Scene& scene, const RenderSettings& settings, const WorldGeometry& world) {
-  SurfaceBuffer out(settings.width, settings.height);
-  const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
-  const Mat4 view_projection = scene.camera.projection(aspect) * scene.camera.view();
+  SurfaceBuffer out(settings.width, settings.height, !scene.camera.orthographic());
   Vec3 forward = scene.camera.target - scene.camera.eye;
   forward = glm::length(forward) > 0.0f ? glm::normalize(forward) : Vec3(0.0f, 0.0f, -1.0f);
   parallel_for_tiles(settings.width, settings.height, 16, settings.threads, [&](const PixelRect& tile) {
@@ -22,9 +20,8 @@ SurfaceBuffer ray_surface_buffer(const Scene& scene, const RenderSettings& setti
         ray.t_max = scene.camera.far / along;
         const TriangleHit hit = world.accelerator.intersect(ray, {settings.cull == CullMode::back});
         if (!hit.found()) continue;
-        const Vec4 clip = view_projection * Vec4(world.position_at(hit.triangle, hit.barycentric), 1.0f);
         const std::size_t i = out.index(x, y);
-        out.depth[i] = 0.5f * (clip.z / clip.w) + 0.5f;
+        out.depth[i] = glm::dot(world.position_at(hit.triangle, hit.barycentric) - scene.camera.eye, forward);
         out.normal[i] = world.geometric_normals[hit.triangle];
       }
   });

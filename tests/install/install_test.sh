@@ -12,3 +12,7 @@ cmake -S "$source_dir/consumer" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$
 cmake --build "$work/build" >/dev/null
 "$work/build/consumer"
 "$work/prefix/bin/shadelab" --version
+# The scene library is installed beside the binary and found from there, by name.
+"$work/prefix/bin/shadelab" scenes | grep -q "lecture/inverse-square"
+SHADELAB_SCENES= "$work/prefix/bin/shadelab" render lecture/inverse-square -q --width 32 --height 24 -o "$work/inverse-square.png"
+test -s "$work/inverse-square.png"

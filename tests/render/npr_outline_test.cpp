@@ -113,15 +113,23 @@ TEST(Outline, ACreaseBetweenTwoFacesAtRightAngles) {
 }
 
 TEST(EdgePixels, ADepthStepAgainstAPlaneMarksTheNearerPixel) {
-  // A 6 × 1 buffer: a tilted plane (depth 0.50, 0.51, 0.52) then a nearer one (0.20, 0.21, 0.22) — the
-  // step at 2|3 is far above the steps beside it, so pixel 3 (the nearer) is an edge; equal steps are not.
-  SurfaceBuffer s(6, 1);
-  s.depth = {0.50f, 0.51f, 0.52f, 0.20f, 0.21f, 0.22f};
+  // A 6 × 1 orthographic buffer: a tilted plane (depth 5.0, 5.1, 5.2) then a nearer one (2.0, 2.1, 2.2) —
+  // the step at 2|3 is far above the steps beside it, so pixel 3 (the nearer) is an edge; equal steps
+  // are not.
+  SurfaceBuffer s(6, 1, false);
+  s.depth = {5.0f, 5.1f, 5.2f, 2.0f, 2.1f, 2.2f};
   std::fill(s.normal.begin(), s.normal.end(), Vec3(0, 0, 1));
   EXPECT_EQ(edge_pixels(s, 40.0f), (std::vector<std::uint8_t>{0, 0, 0, 1, 0, 0}));
-  // A plane steep on screen (steps of 0.1) has no edge at all.
-  s.depth = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f};
+  // A plane steep on screen (steps of 1) has no edge at all.
+  s.depth = {1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f};
   EXPECT_EQ(edge_pixels(s, 40.0f), (std::vector<std::uint8_t>(6, 0)));
+  // A curved surface near its nearest point (steps 0.001, 0.003: a ratio of 3, but a depth change far
+  // under 1%) is no edge either — the torus's and sphere's false dots.
+  s.depth = {5.004f, 5.001f, 5.0f, 5.001f, 5.004f, 5.009f};
+  EXPECT_EQ(edge_pixels(s, 40.0f), (std::vector<std::uint8_t>(6, 0)));
+  // Nothing beside something: the pixel that sees it.
+  s.depth = {0.0f, 0.0f, 3.0f, 3.0f, 3.0f, 0.0f};
+  EXPECT_EQ(edge_pixels(s, 40.0f), (std::vector<std::uint8_t>{0, 0, 1, 0, 1, 0}));
 }
 
 // A sphere in front of a cube on a floor, in perspective: silhouettes against the background and against

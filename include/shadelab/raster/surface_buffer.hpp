@@ -7,7 +7,8 @@
 namespace shadelab {
 
 // Draws every object of `scene` once more, at settings.width × settings.height with one sample per pixel
-// and settings.cull, writing at each pixel centre the depth buffer's window z and the world-space unit
+// and settings.cull, writing at each pixel centre the eye-space depth (from the depth buffer's window z,
+// through the inverse of the projection's depth mapping) and the world-space unit
 // normal of the winning triangle's winding, normalize((p1 − p0) × (p2 − p0)) — as the ray caster's
 // geometric normal.
 SurfaceBuffer raster_surface_buffer(const Scene& scene, const RenderSettings& settings);
