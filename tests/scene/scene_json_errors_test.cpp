@@ -166,3 +166,18 @@ TEST(SceneJsonErrors, MissingSceneFile) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(SceneJsonErrors, TheToonAndOutlineSettingsOutOfRange) {
+  EXPECT_TRUE(rejects(R"({"settings": {"bands": 0}})", "settings.bands", "expected"));
+  EXPECT_TRUE(rejects(R"({"settings": {"outline": {"width": 0}}})", "settings.outline.width", "expected"));
+  EXPECT_TRUE(rejects(R"({"settings": {"outline": {"crease_angle": 200}}})", "settings.outline.crease_angle", "expected"));
+  EXPECT_TRUE(rejects(R"({"settings": {"outline": {"colour": [0, 0, 0]}}})", "settings.outline.colour", "expected one of"));
+  EXPECT_TRUE(rejects(R"({"settings": {"lighting": "cel"}})", "settings.lighting", "toon"));
+  EXPECT_TRUE(rejects(R"({"description": 3})", "description", "expected"));
+}
+
+}  // namespace
+}  // namespace shadelab

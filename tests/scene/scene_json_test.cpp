@@ -235,3 +235,36 @@ TEST(SceneJson, MeshKeepsItsOwnMaterialsUnlessTheObjectNamesOne) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(SceneJson, ToonGoochAndTheOutline) {
+  const Scene toon = parse_scene_json(
+      R"({"description": "a toon scene", "command": "shadelab render x.json -o x.png",
+          "settings": {"lighting": "toon", "bands": 3, "rim": true,
+                       "outline": {"width": 2, "crease_angle": 30, "color": [1, 0, 0]}}})",
+      "s.json");
+  EXPECT_EQ(toon.settings.lighting, LightingModel::toon);
+  EXPECT_EQ(toon.settings.toon_bands, 3);
+  EXPECT_TRUE(toon.settings.toon_rim);
+  EXPECT_TRUE(toon.settings.outline.enabled);
+  EXPECT_EQ(toon.settings.outline.width, 2);
+  EXPECT_FLOAT_EQ(toon.settings.outline.crease_angle, 30.0f);
+  EXPECT_EQ(toon.settings.outline.colour, Vec3(1, 0, 0));
+  EXPECT_EQ(parse_scene_json(R"({"settings": {"lighting": "gooch"}})", "s.json").settings.lighting, LightingModel::gooch);
+  // "outline" as a flag or a width.
+  EXPECT_TRUE(parse_scene_json(R"({"settings": {"outline": true}})", "s.json").settings.outline.enabled);
+  EXPECT_FALSE(parse_scene_json(R"({"settings": {"outline": false}})", "s.json").settings.outline.enabled);
+  EXPECT_EQ(parse_scene_json(R"({"settings": {"outline": 3}})", "s.json").settings.outline.width, 3);
+  // The defaults: 4 bands, no rim, no outline (1 pixel, 40°, black when turned on).
+  const RenderSettings plain = parse_scene_json("{}", "s.json").settings;
+  EXPECT_EQ(plain.toon_bands, 4);
+  EXPECT_FALSE(plain.toon_rim);
+  EXPECT_FALSE(plain.outline.enabled);
+  EXPECT_EQ(plain.outline.width, 1);
+  EXPECT_FLOAT_EQ(plain.outline.crease_angle, 40.0f);
+}
+
+}  // namespace
+}  // namespace shadelab
