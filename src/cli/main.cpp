@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
   sheet_cmd->add_option("--cell-height", sheet.cell_height, "height of one render")->check(CLI::Range(16, 4096));
   add_settings_flags(*sheet_cmd, sheet.settings);
 
-  app.add_subcommand("scenes", "list the built-in scenes");
+  app.add_subcommand("scenes", "list the built-in scenes and the scene files of the library (lecture/...)");
 
   shadelab::cli::BenchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand(

@@ -78,7 +78,8 @@ RenderSettings parse_settings(const JsonNode& node) {
   if (auto v = node.find("width")) s.width = static_cast<int>(v->integer_in(1, kMaxImageSide));
   if (auto v = node.find("height")) s.height = static_cast<int>(v->integer_in(1, kMaxImageSide));
   // The names come from settings.cpp, so the file and the command line accept the same words.
-  if (auto v = node.find("lighting")) s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
+  if (auto v = node.find("lighting"))
+    s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
   if (auto v = node.find("shading")) s.shading = *parse_shading_model(v->one_of({"flat", "gouraud", "phong"}));
   if (auto v = node.find("backend")) s.backend = *parse_backend(v->one_of({"raster", "ray", "path"}));
   if (auto v = node.find("ambient")) s.ambient = v->color();

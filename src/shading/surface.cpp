@@ -76,7 +76,8 @@ SplitColour shade_split(const ShadingContext& context, Vec3 position, Vec3 norma
   if (context.model != LightingModel::gooch) return SplitColour{modulated, added};
   // Gooch's tones are affine in ρd, k = (0, 0, b)·(1 − t) + (y, y, 0)·t + ρd·(α(1 − t) + βt): the constant
   // part is in both halves, and only the ρd part is the texel's to multiply.
-  const Vec3 constant = shade_side(context, position, normal, SurfaceColours{Vec3(0.0f), Vec3(0.0f), Vec3(0.0f), Vec3(0.0f), colours.shininess}, visibility);
+  const SurfaceColours black{Vec3(0.0f), Vec3(0.0f), Vec3(0.0f), Vec3(0.0f), colours.shininess};
+  const Vec3 constant = shade_side(context, position, normal, black, visibility);
   return SplitColour{modulated - constant, added};
 }
 

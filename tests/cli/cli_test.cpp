@@ -100,7 +100,7 @@ TEST(Cli, BadFlagsAndValues) {
   expect_clean_failure(run_shadelab("render -o " + out + " --width 0"), "--width");
   expect_clean_failure(run_shadelab("render -o " + out + " --width abc"), "abc");
   expect_clean_failure(run_shadelab("render -o " + out + " --width 1000000"), "--width");
-  expect_clean_failure(run_shadelab("render -o " + out + " --lighting toon"), "toon");
+  expect_clean_failure(run_shadelab("render -o " + out + " --lighting cel"), "cel");
   expect_clean_failure(run_shadelab("render -o " + out + " --shading smooth"), "smooth");
   expect_clean_failure(run_shadelab("render -o " + out + " --threads -1"), "--threads");
   expect_clean_failure(run_shadelab("render -o " + out + " --ambient 1 2"), "--ambient");

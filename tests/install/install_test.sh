@@ -13,6 +13,8 @@ cmake --build "$work/build" >/dev/null
 "$work/build/consumer"
 "$work/prefix/bin/shadelab" --version
 # The scene library is installed beside the binary and found from there, by name.
-"$work/prefix/bin/shadelab" scenes | grep -q "lecture/inverse-square"
+scenes=$(SHADELAB_SCENES= "$work/prefix/bin/shadelab" scenes)
+grep "lecture/inverse-square" <<<"$scenes" >/dev/null
+grep "share/shadelab/scenes" <<<"$scenes" >/dev/null  # the installed folder, not the source tree's
 SHADELAB_SCENES= "$work/prefix/bin/shadelab" render lecture/inverse-square -q --width 32 --height 24 -o "$work/inverse-square.png"
 test -s "$work/inverse-square.png"

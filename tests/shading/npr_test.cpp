@@ -7,6 +7,7 @@
 
 #include "shadelab/shading/lighting.hpp"
 #include "shadelab/shading/shade_batch.hpp"
+#include "shadelab/shading/surface.hpp"
 
 namespace {
 
@@ -171,6 +172,23 @@ TEST(Gooch, AShadowedKeyLightTakesTheCoolTone) {
   // Half visible: t = ½·(1 + 1)/2 = ½, the middle tone.
   expect_near(f.at(Vec3(0, 1, 0), std::span<const float>(&half, 1)),
               0.5f * (gooch_cool(f.colours.diffuse) + gooch_warm(f.colours.diffuse)));
+}
+
+TEST(GoochSplit, TheTexelMultipliesOnlyTheDiffusePartOfTheTones) {
+  // Textured Gouraud and flat pixels are M·T + A (surface.hpp). Gooch's tones are affine in ρd, so the
+  // split must put the constant blue and yellow in A: with a white texel the sum is shade_side() itself,
+  // and with a texel T the tone is that of ρd·T.
+  Fixture f(LightingModel::gooch, {white_gl_light(Vec3(0, 1, 0))});
+  f.colours.specular = Vec3(0.2f);
+  for (float degrees : {-120.0f, 0.0f, 70.0f}) {
+    const Vec3 n = tilted(degrees);
+    const SplitColour split = shade_split(f.context, Vec3(0.0f), n, f.colours);
+    expect_near(modulate(f.context, split, Vec3(1.0f)), f.at(n), 1e-6f);
+    const Vec3 texel(0.5f, 1.0f, 0.25f);
+    SurfaceColours textured = f.colours;
+    textured.diffuse *= texel;
+    expect_near(modulate(f.context, split, texel), shade_side(f.context, Vec3(0.0f), n, textured), 1e-6f);
+  }
 }
 
 TEST(ShadeBatchNpr, EqualsTheScalarShaderBitForBit) {
