@@ -55,13 +55,16 @@ SurfaceBuffer raster_surface_buffer(const Scene& scene, const RenderSettings& se
   // under gluPerspective, and z_ndc = (2z − f − n)/(f − n) under glOrtho.
   const bool perspective = !scene.camera.orthographic();
   const float n = scene.camera.near, f = scene.camera.far;
-  SurfaceBuffer out(settings.width, settings.height, perspective);
-  for (std::size_t i = 0; i < target.depth.size(); ++i) {
-    const float z_win = target.depth[i];
-    if (!(z_win < 1.0f)) continue;
-    out.depth[i] = perspective ? f * n / (f - z_win * (f - n)) : n + z_win * (f - n);
+  SurfaceBuffer out;
+  out.width = settings.width;
+  out.height = settings.height;
+  out.perspective = perspective;
+  out.depth = std::move(target.depth);  // converted in place: no second buffer to fault in
+  for (float& z : out.depth) {
+    const float z_win = z;
+    z = !(z_win < 1.0f) ? 0.0f : perspective ? f * n / (f - z_win * (f - n)) : n + z_win * (f - n);
   }
-  out.normal = target.colour.pixels;
+  out.normal = std::move(target.colour.pixels);
   return out;
 }
 
