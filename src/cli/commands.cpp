@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/lecture_scenes.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -79,7 +80,7 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.height) s.height = *o.height;
   if (o.threads) s.threads = *o.threads;
   if (o.lighting)
-    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none");
+    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, toon, gooch");
   if (o.shading) s.shading = parse_or_throw("--shading", *o.shading, parse_shading_model, "flat, gouraud, phong");
   if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path");
   if (o.cull) s.cull = parse_or_throw("--cull", *o.cull, parse_cull_mode, "none, back");
@@ -107,6 +108,7 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
     s.samples = *o.samples;
   }
   if (o.transparent) s.transparent = *o.transparent;
+  apply_npr_overrides(o.npr, s);
 }
 
 std::optional<ViewDirection> view_direction(const ViewOptions& view) {
@@ -131,7 +133,8 @@ std::optional<UpAxis> up_axis(const std::optional<std::string>& up) {
 
 }  // namespace
 
-Scene load_viewed_scene(const std::string& name, const ViewOptions& view, const SettingsOverrides& overrides) {
+Scene load_viewed_scene(const std::string& requested, const ViewOptions& view, const SettingsOverrides& overrides) {
+  const std::string name = resolve_scene_name(requested);  // a library name such as lecture/inverse-square
   const std::optional<ViewDirection> direction = view_direction(view);
   const bool model = !is_builtin_scene(name) && is_model_file(name);
   if (view.camera_from_file) {
@@ -401,6 +404,7 @@ int bench_command(const BenchOptions& options) {
 int scenes_command() {
   for (const std::string& name : builtin_scene_names())
     std::printf("%-10s %s\n", name.c_str(), builtin_scene_description(name).c_str());
+  print_library_scenes();
   return 0;
 }
 

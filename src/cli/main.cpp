@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/npr_flags.hpp"
 #include "cli/tool_commands.hpp"
 #include "shadelab/core/error.hpp"
 #include "shadelab/core/input.hpp"
@@ -59,8 +60,8 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s, bool models = true)
   optional_option(app, "--width", s.width, "image width in pixels")->check(CLI::Range(1, kMaxImageSide));
   optional_option(app, "--height", s.height, "image height in pixels")->check(CLI::Range(1, kMaxImageSide));
   if (models) {
-    optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit)")
-        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
+    optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit), toon, gooch")
+        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
     optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
     optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster) or path (path-traced reference)")
@@ -98,6 +99,7 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s, bool models = true)
       ->check(CLI::Range(1, shadelab::kMaxSamples));
   app.add_flag_function("--transparent,!--opaque", [&s](std::int64_t n) { s.transparent = n > 0; },
                         "alpha 0 where nothing was hit (PNG RGBA, EXR); not for .ppm or .pfm");
+  shadelab::cli::add_npr_flags(app, s.npr);
 }
 
 // The budgets every loader checks before it allocates (shadelab/core/input.hpp has the defaults).
@@ -174,7 +176,7 @@ int main(int argc, char** argv) {
   sheet_cmd->add_option("scene", sheet.scene, "a scene file, model or built-in name (default: showcase)");
   sheet_cmd->add_option("-o,--out", sheet.output, "output image")->required();
   sheet_cmd->add_option("--rows", sheet.lighting, "lighting models, one row each")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
   sheet_cmd->add_option("--columns", sheet.shading, "shading models, one column each")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   sheet_cmd->add_option("--cell-width", sheet.cell_width, "width of one render")->check(CLI::Range(16, 4096));
@@ -182,7 +184,7 @@ int main(int argc, char** argv) {
   add_settings_flags(*sheet_cmd, sheet.settings);
   add_limit_flags(*sheet_cmd, limits);
 
-  app.add_subcommand("scenes", "list the built-in scenes");
+  app.add_subcommand("scenes", "list the built-in scenes and the scene files of the library (lecture/...)");
 
   // profile, compare, diff: seeing why (cli/tool_commands.hpp).
   shadelab::cli::ProfileCommandOptions profile;

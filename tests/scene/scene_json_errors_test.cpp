@@ -108,7 +108,7 @@ TEST(SceneJsonErrors, AbsurdTessellation) {
 
 TEST(SceneJsonErrors, UnknownEnumListsTheChoices) {
   EXPECT_TRUE(rejects(R"({"settings": {"lighting": "cook-torrance"}})", "settings.lighting",
-                      "expected one of lambert, phong, blinn-phong, gl, none, got \"cook-torrance\""));
+                      "expected one of lambert, phong, blinn-phong, gl, none, toon, gooch, got \"cook-torrance\""));
   EXPECT_TRUE(rejects(R"({"settings": {"shading": "smooth"}})", "settings.shading", "expected one of flat, gouraud, phong"));
   EXPECT_TRUE(rejects(R"({"objects": [{"primitive": "cone"}]})", "objects[0].primitive", "expected one of sphere, plane, cube, torus"));
 }
@@ -162,6 +162,21 @@ TEST(SceneJsonErrors, SyntaxErrorGivesLineAndColumn) {
 
 TEST(SceneJsonErrors, MissingSceneFile) {
   EXPECT_TRUE(test::throws_input_error([] { load_scene_file("/nonexistent/scene.json"); }, "", "no such file"));
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(SceneJsonErrors, TheToonAndOutlineSettingsOutOfRange) {
+  EXPECT_TRUE(rejects(R"({"settings": {"bands": 0}})", "settings.bands", "expected"));
+  EXPECT_TRUE(rejects(R"({"settings": {"outline": {"width": 0}}})", "settings.outline.width", "expected"));
+  EXPECT_TRUE(rejects(R"({"settings": {"outline": {"crease_angle": 200}}})", "settings.outline.crease_angle", "expected"));
+  EXPECT_TRUE(rejects(R"({"settings": {"outline": {"colour": [0, 0, 0]}}})", "settings.outline.colour", "expected one of"));
+  EXPECT_TRUE(rejects(R"({"settings": {"lighting": "cel"}})", "settings.lighting", "toon"));
+  EXPECT_TRUE(rejects(R"({"description": 3})", "description", "expected"));
 }
 
 }  // namespace
