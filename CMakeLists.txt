@@ -68,7 +68,7 @@ add_library(shadelab::shadelab ALIAS shadelab)
 target_link_libraries(shadelab INTERFACE shadelab_core shadelab_image shadelab_scene shadelab_shading
                                          shadelab_raster shadelab_ray shadelab_render shadelab_tools)
 
-add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp)
+add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp src/cli/radiosity_command.cpp)
 set_target_properties(shadelab_cli PROPERTIES OUTPUT_NAME shadelab)
 target_include_directories(shadelab_cli PRIVATE src)
 target_link_libraries(shadelab_cli PRIVATE shadelab CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/radiosity_command.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -61,9 +62,9 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.height) s.height = *o.height;
   if (o.threads) s.threads = *o.threads;
   if (o.lighting)
-    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none");
+    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, baked");
   if (o.shading) s.shading = parse_or_throw("--shading", *o.shading, parse_shading_model, "flat, gouraud, phong");
-  if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path");
+  if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path, radiosity");
   if (o.cull) s.cull = parse_or_throw("--cull", *o.cull, parse_cull_mode, "none, back");
   if (o.encoding) s.output = parse_or_throw("--encoding", *o.encoding, parse_output_encoding, "srgb, linear");
   if (o.accelerator) {
@@ -78,6 +79,8 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.exposure) s.exposure = *o.exposure;
   if (o.shadows) s.shadows = *o.shadows;
   if (o.samples_per_pixel) s.samples_per_pixel = *o.samples_per_pixel;
+  if (o.patch_size) s.patch_size = *o.patch_size;
+  if (o.radiosity_threshold) s.radiosity_threshold = *o.radiosity_threshold;
   if (o.seed) s.seed = *o.seed;
   if (o.max_depth) s.max_depth = *o.max_depth;
   if (o.path_brdf) s.path_brdf = parse_or_throw("--path-brdf", *o.path_brdf, parse_path_brdf, "lecture, physical");
@@ -249,6 +252,8 @@ int render_command(const RenderOptions& options) {
     extra = fmt::format(", {} samples per pixel{}, {:.2f} M samples/s", stats.samples_per_pixel,
                         over_time ? " (the --max-seconds budget)" : "", stats.samples_per_second / 1e6);
     stopped = stats.stopped && !over_time;
+  } else if (settings.backend == Backend::radiosity) {
+    extra = render_radiosity_progressively(scene, settings, options.output, options.quiet);
   } else {
     write_image(options.output, render(scene, settings), encode_settings(settings));
     if (settings.samples > 1) extra = fmt::format(", {} samples per pixel", settings.samples);
@@ -292,7 +297,7 @@ int sheet_command(const SheetOptions& options) {
   settings.height = options.cell_height;
   SheetLayout layout;
   for (const std::string& l : options.lighting)
-    layout.lighting.push_back(parse_or_throw("--lighting", l, parse_lighting_model, "lambert, phong, blinn-phong, gl, none"));
+    layout.lighting.push_back(parse_or_throw("--lighting", l, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, baked"));
   for (const std::string& s : options.shading)
     layout.shading.push_back(parse_or_throw("--shading", s, parse_shading_model, "flat, gouraud, phong"));
   validate_scene(scene);

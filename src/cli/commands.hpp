@@ -30,6 +30,7 @@ struct SettingsOverrides {
   std::optional<Vec3> ambient, background;
   std::optional<bool> local_viewer, two_sided;
   std::optional<float> exposure;
+  std::optional<float> patch_size, radiosity_threshold;  // the radiosity back end
 };
 
 // Applies `overrides` to `settings`; throws InputError naming the flag for a bad value.

@@ -51,12 +51,12 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
   using shadelab::kMaxImageSide;
   optional_option(app, "--width", s.width, "image width in pixels")->check(CLI::Range(1, kMaxImageSide));
   optional_option(app, "--height", s.height, "image height in pixels")->check(CLI::Range(1, kMaxImageSide));
-  optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit)")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
+  optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit), baked (the vertex colours a bake stored)")
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "baked"}));
   optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-  optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster) or path (path-traced reference)")
-      ->check(CLI::IsMember({"raster", "ray", "path"}));
+  optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster), path (path-traced reference) or radiosity (progressive refinement)")
+      ->check(CLI::IsMember({"raster", "ray", "path", "radiosity"}));
   optional_option(app, "--cull", s.cull, "face culling: none, back")->check(CLI::IsMember({"none", "back"}));
   optional_option(app, "--encoding", s.encoding,
                   "output encoding: srgb (for display) or linear; default: srgb for .png/.ppm, linear radiance for .pfm/.exr")
@@ -87,6 +87,12 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
                   "anti-aliasing: samples per pixel on a regular grid, a perfect square (1, 4, 9, 16, ...); "
                   "raster and ray (the path tracer's --spp already anti-alias)")
       ->check(CLI::Range(1, shadelab::kMaxSamples));
+  optional_option(app, "--patch-size", s.patch_size,
+                  "radiosity: the longest patch edge in scene units (default: a 32nd of the scene's diagonal)")
+      ->check(kFinite & CLI::PositiveNumber);
+  optional_option(app, "--radiosity-threshold", s.radiosity_threshold,
+                  "radiosity: stop when the unshot power is below this fraction of the power brought in (default 0.01)")
+      ->check(kFinite & CLI::Range(1e-6, 1.0));
   app.add_flag_function("--transparent,!--opaque", [&s](std::int64_t n) { s.transparent = n > 0; },
                         "alpha 0 where nothing was hit (PNG RGBA, EXR); not for .ppm or .pfm");
 }
@@ -131,7 +137,7 @@ int main(int argc, char** argv) {
   sheet_cmd->add_option("scene", sheet.scene, "a scene file, model or built-in name (default: showcase)");
   sheet_cmd->add_option("-o,--out", sheet.output, "output image")->required();
   sheet_cmd->add_option("--rows", sheet.lighting, "lighting models, one row each")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none"}));
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "baked"}));
   sheet_cmd->add_option("--columns", sheet.shading, "shading models, one column each")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   sheet_cmd->add_option("--cell-width", sheet.cell_width, "width of one render")->check(CLI::Range(16, 4096));

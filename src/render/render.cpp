@@ -28,6 +28,10 @@ void validate_settings(const RenderSettings& s) {
   if (s.samples_per_pixel < 1 || s.max_depth < 1)
     fail(fmt::format("the path tracer needs at least 1 sample per pixel and a depth of 1; got spp {}, max_depth {}",
                      s.samples_per_pixel, s.max_depth));
+  if (!(s.patch_size >= 0.0f) || !std::isfinite(s.patch_size) || !(s.radiosity_threshold > 0.0f) ||
+      !(s.radiosity_threshold <= 1.0f))
+    fail(fmt::format("radiosity needs a patch size of 0 (automatic) or more and a threshold in (0, 1]; got {}, {}",
+                     s.patch_size, s.radiosity_threshold));
   if (supersampling_grid(s.samples) == 0)
     fail(fmt::format("samples {} is not a perfect square; expected 1, 4, 9, 16, ... up to {}", s.samples, kMaxSamples));
   const long long side = grid_side(s), big_w = side * s.width, big_h = side * s.height;

@@ -15,6 +15,7 @@
 #include "shadelab/raster/raster.hpp"
 #include "shadelab/ray/accelerator.hpp"
 #include "shadelab/ray/path_tracer.hpp"
+#include "shadelab/ray/radiosity.hpp"
 #include "shadelab/ray/ray_caster.hpp"
 #include "shadelab/ray/world.hpp"
 #include "shadelab/render/render.hpp"
@@ -91,6 +92,9 @@ struct Renderer::Prepared {
   std::optional<WorldGeometry> world;
   Accelerator world_accelerator = Accelerator::automatic;  // the one `world` was built with (resolved)
   std::optional<ShadowMaps> shadow_maps;
+  // The radiosity solution (view-independent: every camera draws the same one) and what it was solved for.
+  std::optional<RadiositySolution> radiosity;
+  std::pair<float, float> radiosity_key{0.0f, 0.0f};  // patch_size, radiosity_threshold
   PreparationCounts counts;
 
   // Smooth normals where a mesh has none, tangents where a normal-mapped object's mesh has none: what
@@ -145,14 +149,64 @@ struct Renderer::Prepared {
     return *shadow_maps;
   }
 
+  // Solved on first use, again only for another patch size or threshold (or new lights or materials).
+  RadiositySolution& radiosity_solution(const RenderSettings& settings, const RadiosityProgress& progress = {},
+                                        int every = 0) {
+    const std::pair<float, float> key{settings.patch_size, settings.radiosity_threshold};
+    if (!radiosity || radiosity_key != key) {
+      radiosity = shadelab::solve_radiosity(*scene, settings, world_geometry(settings), progress, every);
+      radiosity_key = key;
+      ++counts.radiosity_solutions;
+    }
+    return *radiosity;
+  }
+
   Image render_once(const RenderSettings& settings) {
+    if (settings.lighting == LightingModel::baked && settings.backend != Backend::path &&
+        settings.backend != Backend::radiosity)
+      return render_baked(settings);
     switch (settings.backend) {
       case Backend::raster:
         return render_raster(*scene, settings, textures, settings.shadows ? &maps(settings.threads) : nullptr);
       case Backend::ray: return render_ray(*scene, settings, textures, world_geometry(settings));
       case Backend::path: return render_path(*scene, settings, world_geometry(settings)).image;
+      case Backend::radiosity: {
+        // The solution drawn as vertex colours: the rasterizer with baked light, from this frame's camera.
+        RadiositySolution& solution = radiosity_solution(settings);
+        solution.baked.camera = scene->camera;
+        RenderSettings draw = settings;
+        draw.backend = Backend::raster;
+        draw.lighting = LightingModel::baked;
+        draw.shading = ShadingModel::gouraud;
+        draw.shadows = false;
+        return render_raster(solution.baked, draw, TextureSet{});
+      }
     }
     return {};
+  }
+
+  // Baked light (LightingModel::baked): every material white (ρd = 1, so L = c, the vertex colour) and
+  // without its maps; the scene's own materials are put back after the frame.
+  Image render_baked(const RenderSettings& settings) {
+    std::vector<Material> white = scene->materials;
+    for (Material& m : white)
+      for (SurfaceMaterial* side : {&m.front, &m.back}) {
+        *side = SurfaceMaterial{};
+        side->ambient = side->specular = side->emission = Vec3(0.0f);
+        side->diffuse = Vec3(1.0f);
+      }
+    Scene& drawn = editable();
+    std::swap(drawn.materials, white);
+    struct PutBack {
+      Scene& scene;
+      std::vector<Material>& materials;
+      ~PutBack() { std::swap(scene.materials, materials); }
+    } put_back{drawn, white};
+    if (settings.backend == Backend::ray) {
+      RenderSettings lit = settings;
+      return render_ray(drawn, lit, TextureSet{}, world_geometry(settings));
+    }
+    return render_raster(drawn, settings, TextureSet{}, nullptr);
   }
 };
 
@@ -189,6 +243,7 @@ void Renderer::set_camera(const Camera& camera) { p_->editable().camera = camera
 void Renderer::set_lights(std::vector<Light> lights) {
   p_->editable().lights = std::move(lights);
   p_->shadow_maps.reset();
+  p_->radiosity.reset();
 }
 
 void Renderer::set_materials(std::vector<Material> materials) {
@@ -206,12 +261,20 @@ void Renderer::set_materials(std::vector<Material> materials) {
     p_->world.reset();
   }
   if (reload) p_->load();
+  p_->radiosity.reset();
 }
 
 void Renderer::prepare(const RenderSettings& settings) {
   validate_settings(settings);
-  if (settings.backend != Backend::raster) p_->world_geometry(settings);
+  if (settings.backend == Backend::radiosity) p_->radiosity_solution(settings);
+  else if (settings.backend != Backend::raster) p_->world_geometry(settings);
   else if (settings.shadows) p_->maps(settings.threads);
+}
+
+const RadiositySolution& Renderer::solve_radiosity(const RenderSettings& settings, const RadiosityProgress& progress,
+                                                   int every) {
+  validate_settings(settings);
+  return p_->radiosity_solution(settings, progress, every);
 }
 
 Image Renderer::render(const RenderSettings& settings) {

@@ -53,15 +53,15 @@ Camera parse_camera(const JsonNode& node) {
 RenderSettings parse_settings(const JsonNode& node) {
   node.expect_object({"width", "height", "lighting", "shading", "backend", "ambient", "background", "local_viewer",
                       "two_sided", "cull", "exposure", "output", "shadows", "spp", "seed", "max_depth", "samples",
-                      "transparent", "path_brdf"},
+                      "transparent", "path_brdf", "patch_size", "radiosity_threshold"},
                      "the settings");
   RenderSettings s;
   if (auto v = node.find("width")) s.width = static_cast<int>(v->integer_in(1, kMaxImageSide));
   if (auto v = node.find("height")) s.height = static_cast<int>(v->integer_in(1, kMaxImageSide));
   // The names come from settings.cpp, so the file and the command line accept the same words.
-  if (auto v = node.find("lighting")) s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl", "none"}));
+  if (auto v = node.find("lighting")) s.lighting = *parse_lighting_model(v->one_of({"lambert", "phong", "blinn-phong", "gl", "none", "baked"}));
   if (auto v = node.find("shading")) s.shading = *parse_shading_model(v->one_of({"flat", "gouraud", "phong"}));
-  if (auto v = node.find("backend")) s.backend = *parse_backend(v->one_of({"raster", "ray", "path"}));
+  if (auto v = node.find("backend")) s.backend = *parse_backend(v->one_of({"raster", "ray", "path", "radiosity"}));
   if (auto v = node.find("ambient")) s.ambient = v->color();
   if (auto v = node.find("background")) s.background = v->color();
   if (auto v = node.find("local_viewer")) s.local_viewer = v->boolean();
@@ -75,6 +75,8 @@ RenderSettings parse_settings(const JsonNode& node) {
   if (auto v = node.find("seed")) s.seed = static_cast<std::uint64_t>(v->integer_in(0, std::int64_t{1} << 53));
   if (auto v = node.find("max_depth")) s.max_depth = static_cast<int>(v->integer_in(1, 1024));
   if (auto v = node.find("path_brdf")) s.path_brdf = *parse_path_brdf(v->one_of({"physical", "lecture"}));
+  if (auto v = node.find("patch_size")) s.patch_size = v->number_in(0.0f, 1e6f);
+  if (auto v = node.find("radiosity_threshold")) s.radiosity_threshold = v->number_in(1e-6f, 1.0f);
   if (auto v = node.find("samples")) {
     s.samples = static_cast<int>(v->integer_in(1, kMaxSamples));
     if (supersampling_grid(s.samples) == 0)

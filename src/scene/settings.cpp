@@ -9,14 +9,16 @@ namespace {
 template <class Enum, std::size_t N>
 using Names = std::array<std::pair<Enum, std::string_view>, N>;
 
-constexpr Names<LightingModel, 5> kLighting{{{LightingModel::lambert, "lambert"},
+constexpr Names<LightingModel, 6> kLighting{{{LightingModel::lambert, "lambert"},
                                              {LightingModel::phong, "phong"},
                                              {LightingModel::blinn_phong, "blinn-phong"},
                                              {LightingModel::gl, "gl"},
-                                             {LightingModel::none, "none"}}};
+                                             {LightingModel::none, "none"},
+                                             {LightingModel::baked, "baked"}}};
 constexpr Names<ShadingModel, 3> kShading{
     {{ShadingModel::flat, "flat"}, {ShadingModel::gouraud, "gouraud"}, {ShadingModel::phong, "phong"}}};
-constexpr Names<Backend, 3> kBackend{{{Backend::raster, "raster"}, {Backend::ray, "ray"}, {Backend::path, "path"}}};
+constexpr Names<Backend, 4> kBackend{
+    {{Backend::raster, "raster"}, {Backend::ray, "ray"}, {Backend::path, "path"}, {Backend::radiosity, "radiosity"}}};
 constexpr Names<CullMode, 2> kCull{{{CullMode::none, "none"}, {CullMode::back, "back"}}};
 constexpr Names<PathBrdf, 2> kPathBrdf{{{PathBrdf::physical, "physical"}, {PathBrdf::lecture, "lecture"}}};
 constexpr Names<Accelerator, 3> kAccelerator{

@@ -106,6 +106,8 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
                 std::span<const float> visibility) {
   // GL_LIGHTING disabled: the current colour, unlit (OpenGL 2.1 §2.14: "the color is ... the current color").
   if (context.model == LightingModel::none) return glm::clamp(m.diffuse, Vec3(0.0f), Vec3(1.0f));
+  // Baked light: the stored radiance, unlit and unclamped (the Renderer draws these with ρd = 1, so ρd is c).
+  if (context.model == LightingModel::baked) return m.diffuse;
   const bool gl = context.model == LightingModel::gl;
   const bool true_view = (!gl || context.local_viewer) && !context.orthographic;
   const Vec3 to_eye = context.eye - position;
@@ -132,7 +134,8 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
       float specular = 0.0f;
       switch (context.model) {
         case LightingModel::lambert:
-        case LightingModel::none: break;
+        case LightingModel::none:
+        case LightingModel::baked: break;
         case LightingModel::phong: specular = phong_specular(n, in.to_light, v, m.shininess); break;
         case LightingModel::blinn_phong:
         case LightingModel::gl: specular = blinn_phong_specular(n, half_vector(in.to_light, v), m.shininess); break;

@@ -152,7 +152,8 @@ HWY_INLINE void ShadeLanes(D d, const Uniforms& u, const Lanes& in) {
     V spec = zero;
     switch (u.model) {
       case LightingModel::lambert:
-      case LightingModel::none: break;
+      case LightingModel::none:
+      case LightingModel::baked: break;
       case LightingModel::phong: {
         // max(R·V, 0)^n with R = 2(N·L)N − L
         const V two_ndl = hn::Mul(hn::Set(d, 2.0f), n_dot_l);
@@ -272,8 +273,8 @@ void shade_batch(const ShadingContext& context, const PointBatch& points, const 
   if (count == 0) return;
 
   // GL_LIGHTING disabled: the current colour, unlit, clamped to [0,1].
-  if (context.model == LightingModel::none) {
-    const Vec3 c = glm::clamp(m.diffuse, Vec3(0.0f), Vec3(1.0f));
+  if (context.model == LightingModel::none || context.model == LightingModel::baked) {
+    const Vec3 c = context.model == LightingModel::none ? glm::clamp(m.diffuse, Vec3(0.0f), Vec3(1.0f)) : m.diffuse;
     std::fill_n(out.r.begin(), count, c.r);
     std::fill_n(out.g.begin(), count, c.g);
     std::fill_n(out.b.begin(), count, c.b);

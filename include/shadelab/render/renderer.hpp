@@ -14,10 +14,14 @@
 //                       world-space triangles, BVH)
 //   shadow maps         on the first raster frame      the geometry and the lights  set_lights
 //                       with settings.shadows
+//   radiosity solution  on the first radiosity frame   the geometry, the lights,    set_lights, set_materials,
+//                       (ray/radiosity.hpp)            the materials, patch_size    a frame with another
+//                                                      and radiosity_threshold      patch size or threshold
 //
 // Nothing prepared depends on the camera or on the render settings (size, samples, back end, lighting
 // and shading models, cull, two_sided, threads): set_camera and a frame with new settings rebuild
-// nothing. A new mesh or object list is a new Renderer.
+// nothing (but the radiosity solution for a new patch size). A baked-light frame (LightingModel::baked,
+// raster or ray) draws every material white and without maps, so each pixel is its vertex colour. A new mesh or object list is a new Renderer.
 //
 // Every frame equals render(scene(), settings) byte for byte; render() is this class used once.
 // One Renderer is not for several threads at once (a frame uses settings.threads itself).
@@ -27,6 +31,7 @@
 #include <vector>
 
 #include "shadelab/image/image.hpp"
+#include "shadelab/ray/radiosity.hpp"
 #include "shadelab/scene/scene.hpp"
 
 namespace shadelab {
@@ -37,6 +42,7 @@ struct PreparationCounts {
   int texture_loads = 0;
   int world_builds = 0;
   int shadow_map_builds = 0;
+  int radiosity_solutions = 0;
 };
 
 class Renderer {
@@ -56,6 +62,9 @@ class Renderer {
   // Builds now what a frame with `settings` needs (the world geometry for ray and path, the shadow maps
   // for shadowed raster frames), so that the next frame's time is the frame alone.
   void prepare(const RenderSettings& settings);
+  // Solves the radiosity of `settings` now (if not already), calling `progress` every `every` shots.
+  const RadiositySolution& solve_radiosity(const RenderSettings& settings, const RadiosityProgress& progress,
+                                           int every);
   // One frame, exactly as render(scene(), settings). Throws InputError for bad settings.
   Image render(const RenderSettings& settings);
 

@@ -12,15 +12,17 @@
 namespace shadelab {
 
 // `none` is OpenGL with GL_LIGHTING disabled: the material's diffuse colour (times the vertex colour and
-// the diffuse texel), unlit and clamped to [0,1].
-enum class LightingModel { lambert, phong, blinn_phong, gl, none };
+// the diffuse texel), unlit and clamped to [0,1]. `baked` shows the light stored in the vertex colours
+// (by `shadelab bake` or the radiosity solver), unlit and unclamped: L = c; the materials are not read.
+enum class LightingModel { lambert, phong, blinn_phong, gl, none, baked };
 
 // The models that follow OpenGL to the letter (gl, and none): each lit colour clamped to [0,1], and flat
 // shading taking the colour of the provoking (last) vertex.
 constexpr bool is_opengl_model(LightingModel m) { return m == LightingModel::gl || m == LightingModel::none; }
 constexpr bool clamps_colour(LightingModel m) { return is_opengl_model(m); }
 enum class ShadingModel { flat, gouraud, phong };
-enum class Backend { raster, ray, path };
+// radiosity: progressive-refinement radiosity (ray/radiosity.hpp), solved once, rasterised as vertex colours.
+enum class Backend { raster, ray, path, radiosity };
 enum class CullMode { none, back };
 // The path tracer's BRDF: `physical` (Lambert + normalised Phong lobe, energy-conserving) or `lecture`
 // (the local lighting model's own terms for the light sources, so that depth 1 is the ray caster's picture).
@@ -53,6 +55,10 @@ struct RenderSettings {
   std::uint64_t seed = 1;
   int max_depth = 8;         // path vertices after the camera; 1 = direct lighting only
   PathBrdf path_brdf = PathBrdf::physical;
+  // The radiosity solver (backend radiosity): the longest patch edge (0 = a 32nd of the scene's diagonal)
+  // and when to stop shooting (unshot power below this fraction of the emitted power).
+  float patch_size = 0.0f;
+  float radiosity_threshold = 0.01f;
   // Anti-aliasing (raster and ray): samples per pixel on a regular √N × √N grid, box-filtered; N a
   // perfect square. The path tracer ignores it: its `samples_per_pixel` are jittered inside each pixel.
   int samples = 1;

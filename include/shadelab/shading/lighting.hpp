@@ -19,6 +19,8 @@
 //   gl           S = max(N·H, 0)^n, and L clamped to [0,1]; V = eye-space +Z without the local viewer
 //                                              (OpenGL 2.1 §2.14.1)
 //   none         L = ρd, clamped to [0,1]: OpenGL with GL_LIGHTING disabled (the current colour, unlit)
+//   baked        L = ρd, unclamped: the light stored in the vertex colours c, which multiply ρd; the
+//                Renderer draws a baked frame with every ρd = 1 and no maps, so L = c exactly
 // with f = 1 where N·L > 0 and 0 elsewhere. So `gl` is `blinn-phong` with OpenGL's clamp and viewer
 // conventions, and a legacy OpenGL light (diffuse 1) gives the same picture under every model.
 #pragma once
