@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cli/bake_command.hpp"
 #include "cli/commands.hpp"
 #include "shadelab/scene/settings.hpp"
 
@@ -131,6 +132,22 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--camera-from-file", render.view.camera_from_file,
                        "look through the model file's first camera (glTF) instead of framing it");
   add_settings_flags(*render_cmd, render.settings);
+  int orbit_frames = 0;
+  bool orbit = false;
+  CLI::Option* orbit_flag =
+      render_cmd->add_flag("--orbit", orbit, "a camera flight: --frames pictures turning about the target, OUT-0000.png ...");
+  render_cmd->add_option("--frames", orbit_frames, "frames of the --orbit (a full turn)")->check(CLI::Range(1, 100000))->needs(orbit_flag);
+
+  shadelab::cli::BakeCommandOptions bake;
+  CLI::App* bake_cmd = app.add_subcommand("bake", "store a scene's diffuse, view-independent light at its vertices (.ply or .glb)");
+  bake_cmd->add_option("scene", bake.scene, "a scene file, model or built-in name (default: showcase)");
+  bake_cmd->add_option("-o,--out", bake.output, "output mesh: .ply or .glb")->required();
+  bake_cmd->add_flag("-q,--quiet", bake.quiet, "print nothing on success");
+  bake_cmd->add_option("--tolerance", bake.tolerance, "split an edge whose midpoint's light differs from its ends' mean by more (linear radiance)")
+      ->check(kFinite & CLI::PositiveNumber);
+  bake_cmd->add_option("--subdivisions", bake.max_depth, "at most this many cuts of an input triangle (each makes four)")->check(CLI::Range(0, 12));
+  bake_cmd->add_option("--max-output-triangles", bake.max_triangles, "the triangle budget of the baked mesh")->check(CLI::Range(1, 50'000'000));
+  add_settings_flags(*bake_cmd, bake.settings);
 
   shadelab::cli::SheetOptions sheet;
   CLI::App* sheet_cmd = app.add_subcommand("sheet", "render a labelled grid: lighting models x shading models");
@@ -166,7 +183,7 @@ int main(int argc, char** argv) {
 
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
-    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, scenes, info or bench (see shadelab --help)\n",
+    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, bake, scenes, info or bench (see shadelab --help)\n",
                  argv[1]);
     return 2;
   }
@@ -185,7 +202,10 @@ int main(int argc, char** argv) {
   }
 
   using namespace shadelab::cli;
+  if (render_cmd->parsed() && orbit)
+    return guarded("render", [&] { return orbit_command(render, orbit_frames > 0 ? orbit_frames : 36); });
   if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
+  if (bake_cmd->parsed()) return guarded("bake", [&] { return bake_command(bake); });
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
   if (bench_cmd->parsed()) return guarded("bench", [&] { return bench_command(bench); });
   if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file, info_up); });
