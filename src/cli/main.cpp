@@ -89,7 +89,7 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s) {
                   "raster and ray (the path tracer's --spp already anti-alias)")
       ->check(CLI::Range(1, shadelab::kMaxSamples));
   optional_option(app, "--patch-size", s.patch_size,
-                  "radiosity: the longest patch edge in scene units (default: a 32nd of the scene's diagonal)")
+                  "radiosity: the longest patch edge in scene units (default: a 16th of the scene's diagonal)")
       ->check(kFinite & CLI::PositiveNumber);
   optional_option(app, "--radiosity-threshold", s.radiosity_threshold,
                   "radiosity: stop when the unshot power is below this fraction of the power brought in (default 0.01)")

@@ -13,8 +13,7 @@ namespace shadelab::cli {
 std::string render_radiosity_progressively(const Scene& scene, const RenderSettings& settings,
                                            const std::string& output, bool quiet) {
   Renderer renderer(scene);
-  // About ten lines for a solution of a few thousand shots: one per 250 shots.
-  constexpr int kEvery = 250;
+  constexpr int kEvery = 1000;  // a line per thousand shots: a handful for the Cornell box
   const RadiosityProgress progress = [quiet](const RadiosityReport& r) {
     if (!quiet) std::fprintf(stderr, "shadelab: radiosity: %d shots, %.2f%% of the power unshot\n", r.shots, 100.0 * r.unshot_fraction);
   };

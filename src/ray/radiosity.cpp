@@ -187,7 +187,7 @@ float radiosity_patch_size(const Scene& scene, const RenderSettings& settings) {
   if (settings.patch_size > 0.0f) return settings.patch_size;
   const Bounds bounds = scene.bounds();
   const float diagonal = bounds.empty() ? 1.0f : glm::length(bounds.extent());
-  return diagonal > 0.0f ? diagonal / 32.0f : 1.0f;
+  return diagonal > 0.0f ? diagonal / 16.0f : 1.0f;
 }
 
 RadiositySolution solve_radiosity(const Scene& scene, const RenderSettings& settings, const WorldGeometry& world,

@@ -26,7 +26,7 @@
 //  * The solution stops when the unshot power is below settings.radiosity_threshold of all the power
 //    brought into the scene (the emitters' plus what the lights delivered), or after 50 shots per patch.
 //  * Patches: each triangle is cut at its edges' midpoints into four, again and again, while its longest
-//    edge is longer than the patch size (settings.patch_size; 0: a 32nd of the scene's bounding-box
+//    edge is longer than the patch size (settings.patch_size; 0: a 16th of the scene's bounding-box
 //    diagonal), at most 8 times (65536 patches per triangle) and to 1,000,000 patches in all (a larger
 //    scene is refused). Midpoints are shared by the triangles on both sides of an edge where both are
 //    cut; where only one is, the vertex is a T-junction (no crack in the geometry, a seam in the colour).

@@ -55,7 +55,7 @@ struct RenderSettings {
   std::uint64_t seed = 1;
   int max_depth = 8;         // path vertices after the camera; 1 = direct lighting only
   PathBrdf path_brdf = PathBrdf::physical;
-  // The radiosity solver (backend radiosity): the longest patch edge (0 = a 32nd of the scene's diagonal)
+  // The radiosity solver (backend radiosity): the longest patch edge (0 = a 16th of the scene's diagonal)
   // and when to stop shooting (unshot power below this fraction of the emitted power).
   float patch_size = 0.0f;
   float radiosity_threshold = 0.01f;
