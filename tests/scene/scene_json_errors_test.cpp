@@ -108,7 +108,7 @@ TEST(SceneJsonErrors, AbsurdTessellation) {
 
 TEST(SceneJsonErrors, UnknownEnumListsTheChoices) {
   EXPECT_TRUE(rejects(R"({"settings": {"lighting": "cook-torrance"}})", "settings.lighting",
-                      "expected one of lambert, phong, blinn-phong, gl, none, got \"cook-torrance\""));
+                      "expected one of lambert, phong, blinn-phong, gl, none, baked, got \"cook-torrance\""));
   EXPECT_TRUE(rejects(R"({"settings": {"shading": "smooth"}})", "settings.shading", "expected one of flat, gouraud, phong"));
   EXPECT_TRUE(rejects(R"({"objects": [{"primitive": "cone"}]})", "objects[0].primitive", "expected one of sphere, plane, cube, torus"));
 }
