@@ -35,13 +35,15 @@ int bake_command(const BakeCommandOptions& options) {
   bake.tolerance = options.tolerance;
   bake.max_depth = options.max_depth;
   bake.max_triangles = options.max_triangles;
+  bake.indirect = options.indirect;
+  bake.indirect_samples = options.indirect_samples;
   const BakeResult result = bake_lighting(scene, settings, bake);
   write_baked_mesh(options.output, result.mesh);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.quiet)
     std::printf("shadelab: baked %s (%s lighting%s, %zu triangles in, %zu out, %zu cut, %zu vertices, %.2f s)\n",
                 std::filesystem::absolute(options.output).string().c_str(), std::string(to_string(settings.lighting)).c_str(),
-                bake.shadows ? ", shadows" : "", result.input_triangles, result.mesh.triangle_count(), result.triangles_cut,
+                bake.shadows ? (bake.indirect ? ", shadows, indirect" : ", shadows") : (bake.indirect ? ", indirect" : ""), result.input_triangles, result.mesh.triangle_count(), result.triangles_cut,
                 result.mesh.vertex_count(), seconds);
   return 0;
 }

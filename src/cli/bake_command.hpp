@@ -16,6 +16,8 @@ struct BakeCommandOptions {
   int max_depth = 4;
   std::size_t max_triangles = 2'000'000;
   bool quiet = false;
+  bool indirect = false;
+  int indirect_samples = 64;
 };
 int bake_command(const BakeCommandOptions& options);
 

@@ -147,6 +147,9 @@ int main(int argc, char** argv) {
       ->check(kFinite & CLI::PositiveNumber);
   bake_cmd->add_option("--subdivisions", bake.max_depth, "at most this many cuts of an input triangle (each makes four)")->check(CLI::Range(0, 12));
   bake_cmd->add_option("--max-output-triangles", bake.max_triangles, "the triangle budget of the baked mesh")->check(CLI::Range(1, 50'000'000));
+  bake_cmd->add_flag("--indirect", bake.indirect, "add the path tracer's indirect light (--max-depth, --seed)");
+  bake_cmd->add_option("--indirect-samples", bake.indirect_samples, "paths per vertex for --indirect (default 64)")
+      ->check(CLI::Range(1, 1 << 16));
   add_settings_flags(*bake_cmd, bake.settings);
 
   shadelab::cli::SheetOptions sheet;

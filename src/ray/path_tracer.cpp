@@ -323,9 +323,44 @@ struct PathTracer {
     }
     return radiance;
   }
+
+  // The radiance along `ray` less the emission of the first surface it meets (an area light's direct
+  // light): what that surface reflects. A miss gathers nothing (the background is no light).
+  Vec3 reflected_radiance(const Ray& ray, Rng& rng, std::uint64_t& rays) const {
+    const TriangleHit hit = world.accelerator.intersect(ray);
+    if (!hit.found()) return Vec3(0.0f);
+    return radiance(ray, rng, rays) - side_of(hit.triangle, ray.direction).emission;
+  }
 };
 
 }  // namespace
+
+std::vector<Vec3> indirect_irradiance_over_pi(const Scene& scene, const RenderSettings& settings,
+                                              const WorldGeometry& world, std::span<const std::uint32_t> triangles,
+                                              std::span<const Vec3> barycentrics, int samples) {
+  const PathTracer tracer(scene, settings, world);
+  std::vector<Vec3> out(triangles.size(), Vec3(0.0f));
+  parallel_for(triangles.size(), settings.threads, [&](std::size_t k) {
+    const std::size_t t = triangles[k];
+    const Vec3 b = barycentrics[k];
+    const Vec3 p = world.position_at(t, b), ng = world.geometric_normals[t];
+    Vec3 n = world.normal_at(t, b);
+    if (glm::dot(n, ng) < 0.0f) n = -n;
+    const float magnitude = hit_magnitude(world, t, p);
+    std::uint64_t rays = 0;
+    DVec3 sum(0.0);
+    for (int s = 0; s < samples; ++s) {
+      Rng rng(settings.seed, k, static_cast<std::uint64_t>(s));
+      const float u1 = rng.next_float(), u2 = rng.next_float();
+      const Vec3 wi = Frame(n).to_world(sample_cosine_hemisphere(u1, u2));
+      if (glm::dot(ng, wi) <= 0.0f) continue;  // below the facet: no light from there
+      const Vec3 l = tracer.reflected_radiance(Ray{offset_ray_origin(p, ng, wi, magnitude), wi}, rng, rays);
+      if (is_finite(l)) sum += DVec3(l);
+    }
+    out[k] = Vec3(sum / static_cast<double>(std::max(samples, 1)));
+  });
+  return out;
+}
 
 PathResult render_path(const Scene& scene, const RenderSettings& settings, const PathProgress& progress,
                        PathProgressOptions options) {

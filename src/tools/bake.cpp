@@ -13,6 +13,7 @@
 #include "shadelab/core/parallel.hpp"
 #include "shadelab/image/encode.hpp"
 #include "shadelab/image/io.hpp"
+#include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/ray/visibility.hpp"
 #include "shadelab/ray/world.hpp"
 #include "shadelab/shading/lighting.hpp"
@@ -36,6 +37,9 @@ struct Baker {
   std::vector<ShadingLight> lights;
   Mesh mesh;
   std::size_t shadow_rays = 0;
+  // Where each output vertex lies: its world triangle and barycentrics (for the indirect light).
+  std::vector<std::uint32_t> vertex_triangle;
+  std::vector<Vec3> vertex_barycentric;
   // Per edge (a, b) with a < b: its midpoint's vertex, made when the edge is first looked at.
   std::unordered_map<std::uint64_t, std::uint32_t> midpoints;
 
@@ -61,6 +65,8 @@ struct Baker {
     mesh.positions.push_back(world.position_at(t, b));
     mesh.normals.push_back(world.normal_at(t, b));
     mesh.colors.push_back(light_at(t, b));
+    vertex_triangle.push_back(static_cast<std::uint32_t>(t));
+    vertex_barycentric.push_back(b);
     return static_cast<std::uint32_t>(mesh.positions.size() - 1);
   }
 
@@ -77,6 +83,29 @@ struct Baker {
   bool too_curved(std::uint32_t a, std::uint32_t b, std::uint32_t m) const {
     const Vec3 error = glm::abs(mesh.colors[m] - 0.5f * (mesh.colors[a] + mesh.colors[b]));
     return std::max({error.r, error.g, error.b}) > options.tolerance;
+  }
+
+  // Drops the vertices no triangle uses: midpoints of edges that were looked at but not split, and input
+  // vertices of no triangle.
+  void keep_used_vertices() {
+    std::vector<std::uint32_t> remap(mesh.positions.size(), ~0u);
+    for (std::uint32_t v : mesh.indices) remap[v] = 0;
+    Mesh kept;
+    std::vector<std::uint32_t> triangles;
+    std::vector<Vec3> barycentrics;
+    for (std::size_t v = 0; v < remap.size(); ++v) {
+      if (remap[v] == ~0u) continue;
+      remap[v] = static_cast<std::uint32_t>(kept.positions.size());
+      kept.positions.push_back(mesh.positions[v]);
+      kept.normals.push_back(mesh.normals[v]);
+      kept.colors.push_back(mesh.colors[v]);
+      triangles.push_back(vertex_triangle[v]);
+      barycentrics.push_back(vertex_barycentric[v]);
+    }
+    for (std::uint32_t v : mesh.indices) kept.indices.push_back(remap[v]);
+    mesh = std::move(kept);
+    vertex_triangle = std::move(triangles);
+    vertex_barycentric = std::move(barycentrics);
   }
 
   void refine(const Piece& root, std::size_t& cut) {
@@ -190,7 +219,7 @@ std::string glb_bytes(const Mesh& mesh) {
 
 BakeResult bake_lighting(const Scene& scene, const RenderSettings& settings, const BakeOptions& options) {
   const WorldGeometry world = build_world_geometry(scene, settings.threads, settings.accelerator);
-  Baker baker{scene, world, options, {}, prepare_lights(scene.lights), {}, 0, {}};
+  Baker baker{scene, world, options, {}, prepare_lights(scene.lights), {}, 0, {}, {}, {}};
   baker.context = make_shading_context(scene, settings, baker.lights);
   // The input vertices first, lit once each (from any triangle that holds them: the normal is the vertex's).
   std::vector<std::pair<std::uint32_t, Vec3>> holder(world.positions.size(), {~0u, Vec3(0.0f)});
@@ -203,8 +232,11 @@ BakeResult bake_lighting(const Scene& scene, const RenderSettings& settings, con
   baker.mesh.positions = world.positions;
   baker.mesh.normals = world.normals;
   baker.mesh.colors.assign(world.positions.size(), Vec3(0.0f));
-  for (std::size_t v = 0; v < holder.size(); ++v)
+  for (std::size_t v = 0; v < holder.size(); ++v) {
     if (holder[v].first != ~0u) baker.mesh.colors[v] = baker.light_at(holder[v].first, holder[v].second);
+    baker.vertex_triangle.push_back(holder[v].first == ~0u ? 0u : holder[v].first);
+    baker.vertex_barycentric.push_back(holder[v].second);
+  }
   BakeResult result;
   result.input_triangles = world.triangle_count();
   for (std::size_t t = 0; t < world.triangle_count(); ++t) {
@@ -213,6 +245,17 @@ BakeResult bake_lighting(const Scene& scene, const RenderSettings& settings, con
                      static_cast<std::uint32_t>(t),
                      0};
     baker.refine(root, result.triangles_cut);
+  }
+  baker.keep_used_vertices();
+  // The indirect light last, at the final vertices: its Monte Carlo noise must not drive the cuts.
+  if (options.indirect && world.triangle_count() > 0) {
+    const std::vector<Vec3> indirect = indirect_irradiance_over_pi(scene, settings, world, baker.vertex_triangle,
+                                                                   baker.vertex_barycentric, options.indirect_samples);
+    for (std::size_t v = 0; v < indirect.size(); ++v) {
+      const std::size_t t = baker.vertex_triangle[v];
+      const Vec3 albedo = scene.materials[world.triangle_material[t]].front.diffuse * world.color_at(t, baker.vertex_barycentric[v]);
+      baker.mesh.colors[v] += albedo * indirect[v];
+    }
   }
   result.shadow_rays = baker.shadow_rays;
   result.mesh = std::move(baker.mesh);

@@ -51,6 +51,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <span>
+#include <vector>
 
 #include "shadelab/image/image.hpp"
 #include "shadelab/scene/scene.hpp"
@@ -90,5 +92,14 @@ PathResult render_path(const Scene& scene, const RenderSettings& settings, const
 // objects); stats.build_seconds then counts the light set-up only.
 PathResult render_path(const Scene& scene, const RenderSettings& settings, const WorldGeometry& world,
                        const PathProgress& progress = {}, PathProgressOptions options = {});
+
+// For baking (tools/bake.hpp): the indirect light at points (triangle, barycentrics) of the world geometry,
+// on the front (geometric normal) side, as E_ind/π, so that a diffuse surface of ρd reflects L = ρd·E_ind/π:
+//   E_ind/π = (1/π)∫ L_r(ω) cosθ dω ≈ (1/N) Σ L_r(ω_i),  ω_i cosine-distributed about the smooth normal
+// (pdf cosθ/π), N = samples, L_r the path tracer's radiance along ω_i (settings: max_depth, path_brdf,
+// seed) less the emission of the first surface met, which is direct light. A miss gathers nothing.
+std::vector<Vec3> indirect_irradiance_over_pi(const Scene& scene, const RenderSettings& settings,
+                                              const WorldGeometry& world, std::span<const std::uint32_t> triangles,
+                                              std::span<const Vec3> barycentrics, int samples);
 
 }  // namespace shadelab

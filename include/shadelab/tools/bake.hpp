@@ -9,7 +9,9 @@
 //   L = Le + ρa·c·A + Σ att·spot·(ρa·c·a_l + v_i·ρd·c·max(N·L,0)·d_l)
 // — shade_side() of settings.lighting with ρs = 0 (no specular: it depends on the viewer), v_i the shadow
 // ray's verdict with `shadows` (ray/visibility.hpp) and 1 without. The gl model keeps its clamp to [0, 1].
-// Texture maps are not read.
+// Texture maps are not read. With `indirect`, each final vertex also gets ρd·c·E_ind/π, the path tracer's
+// indirect light (path_tracer.hpp, indirect_irradiance_over_pi: settings.max_depth, seed), after the cuts,
+// which follow the direct light only (the Monte Carlo noise of the indirect light would cut everywhere).
 //
 // Refinement: an edge is split at its midpoint M where the light evaluated there differs from the mean of its
 // ends by more than `tolerance` in some channel, |L(M) − (L(a) + L(b))/2| > tolerance (linear radiance); a
@@ -31,6 +33,8 @@ struct BakeOptions {
   float tolerance = 0.02f;              // linear radiance
   int max_depth = 4;                    // cuts per input triangle (each one makes four)
   std::size_t max_triangles = 2'000'000;
+  bool indirect = false;                // add the path tracer's indirect light
+  int indirect_samples = 64;            // paths per vertex for it
 };
 
 struct BakeResult {
