@@ -202,10 +202,7 @@ struct Renderer::Prepared {
       std::vector<Material>& materials;
       ~PutBack() { std::swap(scene.materials, materials); }
     } put_back{drawn, white};
-    if (settings.backend == Backend::ray) {
-      RenderSettings lit = settings;
-      return render_ray(drawn, lit, TextureSet{}, world_geometry(settings));
-    }
+    if (settings.backend == Backend::ray) return render_ray(drawn, settings, TextureSet{}, world_geometry(settings));
     return render_raster(drawn, settings, TextureSet{}, nullptr);
   }
 };
