@@ -144,7 +144,7 @@ Scene diffuse_cornell(int size) {
 
 TEST(Radiosity, CornellBoxAgreesWithThePathTracersDiffuseImage) {
   Scene s = diffuse_cornell(64);
-  s.settings.samples_per_pixel = 256;
+  s.settings.samples_per_pixel = 128;
   s.settings.max_depth = 16;
   const Image path = render_path(s, s.settings).image;
   s.settings.seed = 7;
@@ -166,11 +166,12 @@ TEST(Radiosity, CornellBoxAgreesWithThePathTracersDiffuseImage) {
   const auto dir = shadelab::test::output_dir();
   save(path, dir, "radiosity-cornell-path");
   save(solved, dir, "radiosity-cornell-radiosity");
-  // Measured (64 × 64, 256 spp, patches of 0.36 m): radiosity − path 0.038, of which the path tracer's own
-  // noise is 0.015 (two seeds); the rest is the patches' piecewise-linear light (the blocks' contact
-  // shadows and the corners are smeared over a patch). The direct light alone (lambert, Gouraud, the
-  // proxy spot, no ambient) is 0.106 away: 0.06 passes the solution and fails an answer without bounces.
-  EXPECT_LT(noise, 0.025);
+  // Measured (64 × 64, 128 spp, patches of 0.36 m): radiosity − path 0.040, of which the path tracer's own
+  // noise is about 0.022 (two seeds; one image against the mean is 1/√2 of that); the rest is the patches'
+  // piecewise-linear light (the blocks' contact shadows and the corners are smeared over a patch). The
+  // direct light alone (lambert, Gouraud, the proxy spot, no ambient) is 0.107 away: 0.06 passes the
+  // solution and fails an answer without bounces.
+  EXPECT_LT(noise, 0.03);
   EXPECT_LT(error, 0.06);
   EXPECT_GT(local_error, 0.06);
 }

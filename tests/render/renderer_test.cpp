@@ -17,7 +17,9 @@
 #include "shadelab/ray/path_tracer.hpp"
 #include "shadelab/ray/ray_caster.hpp"
 #include "shadelab/render/render.hpp"
+#include "shadelab/ray/radiosity.hpp"
 #include "shadelab/render/renderer.hpp"
+#include "shadelab/scene/load.hpp"
 
 namespace shadelab {
 namespace {
@@ -31,13 +33,49 @@ Image back_end(const Scene& scene, const RenderSettings& settings) {
     case Backend::raster: return render_raster(scene, settings);
     case Backend::ray: return render_ray(scene, settings);
     case Backend::path: return render_path(scene, settings).image;
+    case Backend::radiosity: {  // the solution, drawn by the rasterizer as baked vertex light
+      Scene baked = solve_radiosity(scene, settings).baked;
+      RenderSettings draw = settings;
+      draw.backend = Backend::raster;
+      draw.lighting = LightingModel::baked;
+      draw.shading = ShadingModel::gouraud;
+      draw.shadows = false;
+      return render_raster(baked, draw);
+    }
   }
   return {};
 }
 
+
+
 bool same_bytes(const Image& a, const Image& b) {
   return a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size() &&
          std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(Vec3)) == 0 && a.alpha == b.alpha;
+}
+
+// The radiosity solution does not depend on the camera: a prepared scene solves once for every frame of a
+// flight, and each frame is the solution drawn from that frame's camera.
+TEST(Renderer, RadiosityIsSolvedOnceForEveryCamera) {
+  Scene scene = make_builtin_scene("cornell");
+  RenderSettings settings = scene.settings;
+  settings.width = settings.height = 24;
+  settings.backend = Backend::radiosity;
+  settings.patch_size = 0.6f;
+  settings.threads = 2;
+  Renderer renderer(scene);
+  const Image first = renderer.render(settings);
+  Camera turned = scene.camera;
+  turned.eye = Vec3(1.5f, 1.2f, 3.5f);
+  renderer.set_camera(turned);
+  const Image second = renderer.render(settings);
+  EXPECT_EQ(renderer.preparation_counts().radiosity_solutions, 1);
+  EXPECT_TRUE(same_bytes(first, back_end(scene, settings)));
+  scene.camera = turned;
+  EXPECT_TRUE(same_bytes(second, back_end(scene, settings)));
+  EXPECT_FALSE(same_bytes(first, second));
+  settings.patch_size = 0.5f;  // another patch size is another solution
+  renderer.render(settings);
+  EXPECT_EQ(renderer.preparation_counts().radiosity_solutions, 2);
 }
 
 // A normal map of bumps (tangent-space normals, linear) and a checker colour map, written once.
