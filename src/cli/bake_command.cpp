@@ -60,6 +60,11 @@ std::string numbered(const std::string& output, int frame) {
 
 // The eye turned about the up axis through the target: P' = T + R(θ, up)·(P − T), θ = 360°·frame/N.
 int orbit_command(const RenderOptions& options, int frames) {
+  std::string extension = std::filesystem::path(options.output).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool animated = extension == ".apng";
+  if (!animated) image_format_for(options.output);  // a bad extension fails before any work
+  constexpr int kFrameMilliseconds = 40;  // 25 frames a second
   const auto start = std::chrono::steady_clock::now();
   Scene scene = load_viewed_scene(options.scene, options.view, options.settings);
   validate_scene(scene);
@@ -70,14 +75,26 @@ int orbit_command(const RenderOptions& options, int frames) {
   renderer.prepare(settings);
   const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto frames_start = std::chrono::steady_clock::now();
+  std::vector<std::string> animation;  // the frames' PNG files, for an .apng
   for (int frame = 0; frame < frames; ++frame) {
     Camera camera = first;
     const Mat4 turn = rotate(360.0f * static_cast<float>(frame) / static_cast<float>(frames), first.up);
     camera.eye = first.target + Vec3(turn * Vec4(first.eye - first.target, 0.0f));
     renderer.set_camera(camera);
-    write_image(numbered(options.output, frame), renderer.render(settings), encode_settings(settings));
+    const Image image = renderer.render(settings);
+    if (animated) animation.push_back(png_bytes(image, encode_settings(settings)));
+    else write_image(numbered(options.output, frame), image, encode_settings(settings));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - frames_start).count();
+  if (animated) {
+    write_animated_png(options.output, animation, kFrameMilliseconds);
+    if (!options.quiet)
+      std::printf("shadelab: wrote %s (%d frames of %dx%d, %s lighting, %s, prepared in %.2f s, %.1f frames/s)\n",
+                  std::filesystem::absolute(options.output).string().c_str(), frames, settings.width, settings.height,
+                  std::string(to_string(settings.lighting)).c_str(), std::string(to_string(settings.backend)).c_str(),
+                  prepared, frames / seconds);
+    return 0;
+  }
   if (!options.quiet)
     std::printf("shadelab: wrote %d frames %s ... %s (%dx%d, %s lighting, %s, prepared in %.2f s, %.1f frames/s)\n", frames,
                 numbered(options.output, 0).c_str(), numbered(options.output, frames - 1).c_str(), settings.width,

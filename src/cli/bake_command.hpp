@@ -22,7 +22,8 @@ struct BakeCommandOptions {
 int bake_command(const BakeCommandOptions& options);
 
 // `render --orbit --frames N -o frame.png`: N frames turning the camera about its target (a full turn about
-// the up axis, 360/N degrees apart), written frame-0000.png, frame-0001.png, ... from one prepared Renderer.
+// the up axis, 360/N degrees apart), written frame-0000.png, frame-0001.png, ... from one prepared Renderer;
+// to an .apng output, one animated PNG of the N frames at 25 frames a second instead.
 int orbit_command(const RenderOptions& options, int frames);
 
 }  // namespace shadelab::cli

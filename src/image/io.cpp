@@ -540,6 +540,90 @@ OutputEncoding write_image(const std::string& path, const Image& linear, const E
   return *resolved.encoding;
 }
 
+std::string png_bytes(const Image& linear, const EncodeSettings& settings) {
+  EncodeSettings resolved = settings;
+  resolved.encoding = encoding_for(ImageFormat::png, settings.encoding);
+  if (linear.width < 1 || linear.height < 1) fail("", "cannot encode an empty image");
+  return encode_png("", apply_encoding(linear, resolved));
+}
+
+namespace {
+
+struct PngChunk {
+  std::string type;
+  std::string data;
+};
+
+// The chunks of a PNG file png_bytes wrote (so well formed: a broken one is a bug).
+std::vector<PngChunk> png_chunks(const std::string& png) {
+  std::vector<PngChunk> chunks;
+  std::size_t at = 8;
+  while (at + 12 <= png.size()) {
+    std::uint32_t length = 0;
+    for (int i = 0; i < 4; ++i) length = (length << 8) | static_cast<std::uint8_t>(png[at + static_cast<std::size_t>(i)]);
+    chunks.push_back(PngChunk{png.substr(at + 4, 4), png.substr(at + 8, length)});
+    at += 12 + length;
+  }
+  return chunks;
+}
+
+void append_be16(std::string& out, std::uint16_t value) {
+  out.push_back(static_cast<char>(value >> 8));
+  out.push_back(static_cast<char>(value & 0xFFu));
+}
+
+void append_chunk(std::string& out, const char type[4], const std::string& data) {
+  append_png_chunk(out, type, reinterpret_cast<const std::uint8_t*>(data.data()), data.size());
+}
+
+}  // namespace
+
+// APNG 1.0: IHDR, acTL (frames, plays = 0: forever), then per frame an fcTL (sequence number, the whole
+// canvas, delay delay_ms/1000 s, dispose none, blend source) and its image data — IDAT for the first frame,
+// fdAT (sequence number + the same zlib stream) for the others — and IEND.
+void write_animated_png(const std::string& path, const std::vector<std::string>& png_frames, int delay_ms) {
+  if (png_frames.empty()) fail(path, "an animation needs at least one frame");
+  std::string header;
+  std::string out("\x89PNG\r\n\x1a\n", 8);
+  std::uint32_t sequence = 0;
+  for (std::size_t f = 0; f < png_frames.size(); ++f) {
+    std::string image_data, frame_header;
+    for (const PngChunk& chunk : png_chunks(png_frames[f])) {
+      if (chunk.type == "IHDR") frame_header = chunk.data;
+      if (chunk.type == "IDAT") image_data += chunk.data;
+    }
+    if (f == 0) {
+      header = frame_header;
+      append_chunk(out, "IHDR", header);
+      std::string actl;
+      append_be32(actl, static_cast<std::uint32_t>(png_frames.size()));
+      append_be32(actl, 0);
+      append_chunk(out, "acTL", actl);
+    } else if (frame_header != header) {
+      fail(path, "the frames of an animation must have one size");
+    }
+    std::string fctl;
+    append_be32(fctl, sequence++);
+    fctl += header.substr(0, 8);  // width, height
+    append_be32(fctl, 0);         // x offset
+    append_be32(fctl, 0);         // y offset
+    append_be16(fctl, static_cast<std::uint16_t>(std::clamp(delay_ms, 1, 65535)));
+    append_be16(fctl, 1000);
+    fctl.push_back(0);  // dispose: none
+    fctl.push_back(0);  // blend: source
+    append_chunk(out, "fcTL", fctl);
+    if (f == 0) {
+      append_chunk(out, "IDAT", image_data);
+    } else {
+      std::string fdat;
+      append_be32(fdat, sequence++);
+      append_chunk(out, "fdAT", fdat + image_data);
+    }
+  }
+  append_png_chunk(out, "IEND", nullptr, 0);
+  write_file_atomically(path, out);
+}
+
 Image read_image(const std::string& path) {
   const std::string bytes = read_whole_file(path);
   if (bytes.empty()) fail(path, "the file is empty");

@@ -132,4 +132,24 @@ TEST(OrbitCli, WritesNumberedFramesTurningAboutTheTarget) {
   expect_clean_failure(run_shadelab("render cornell --frames 4 -o " + quote(out)), "--frames");
 }
 
+// An .apng output is one animated PNG: its acTL chunk counts the frames, and a plain PNG reader shows the
+// first one, which is the first numbered frame.
+TEST(OrbitCli, ApngHoldsEveryFrameAndShowsTheFirstToPlainReaders) {
+  const fs::path dir = output_dir();
+  const std::string animation = (dir / "flight.apng").string();
+  const CommandResult result = run_shadelab("render cornell --orbit --frames 3 --width 24 --height 24 -q -o " + quote(animation));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::ifstream in(animation, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t actl = bytes.find("acTL");
+  ASSERT_NE(actl, std::string::npos);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[actl + 7]), 3u);  // num_frames, big-endian
+  std::size_t fdat = 0, count = 0;
+  while ((fdat = bytes.find("fdAT", fdat + 1)) != std::string::npos) ++count;
+  EXPECT_EQ(count, 2u);  // frames 1 and 2; frame 0 is the IDAT
+  fs::copy_file(animation, dir / "flight-as.png");
+  ASSERT_EQ(run_shadelab("render cornell --orbit --frames 3 --width 24 --height 24 -q -o " + quote((dir / "frame.png").string())).exit_code, 0);
+  EXPECT_EQ(read_image((dir / "flight-as.png").string()).pixels, read_image((dir / "frame-0000.png").string()).pixels);
+}
+
 }  // namespace

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "shadelab/image/encode.hpp"
 #include "shadelab/image/image.hpp"
@@ -31,6 +32,13 @@ OutputEncoding write_image(const std::string& path, const Image& linear, const E
 // Reads a .png/.jpg (8- or 16-bit, values as stored, divided to [0,1], no transfer curve undone),
 // .ppm, or .pfm file. Throws InputError on failure.
 Image read_image(const std::string& path);
+
+// The bytes of `linear` as a PNG file, encoded as write_image encodes a .png.
+std::string png_bytes(const Image& linear, const EncodeSettings& settings = {});
+// An animated PNG (APNG 1.0: browsers and most viewers play it, others show the first frame): PNG files of
+// one size and colour type (png_bytes), each shown `delay_ms`, looping forever; written atomically.
+// Throws InputError for no frames or frames of different sizes.
+void write_animated_png(const std::string& path, const std::vector<std::string>& png_frames, int delay_ms);
 
 // Writes `bytes` to `path` atomically (temporary file + rename). Throws InputError on failure.
 void write_file_atomically(const std::string& path, const std::string& bytes);
