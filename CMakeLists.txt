@@ -61,7 +61,7 @@ if(SHADELAB_HAVE_EMBREE)
   target_compile_definitions(shadelab_ray PRIVATE SHADELAB_HAVE_EMBREE)
 endif()
 shadelab_module(render  PUBLIC_DEPS shadelab_core shadelab_image shadelab_scene shadelab_raster shadelab_ray)
-shadelab_module(tools   PUBLIC_DEPS shadelab_render PRIVATE_DEPS PkgConfig::STB PkgConfig::FREETYPE fmt::fmt)
+shadelab_module(tools   PUBLIC_DEPS shadelab_render PRIVATE_DEPS PkgConfig::STB PkgConfig::FREETYPE fmt::fmt nlohmann_json::nlohmann_json)
 
 # The whole library as one target, for users of the installed package.
 add_library(shadelab INTERFACE)

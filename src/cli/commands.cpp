@@ -1,5 +1,6 @@
 #include "cli/commands.hpp"
 #include "cli/lecture_scenes.hpp"
+#include "cli/radiosity_command.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -80,9 +81,9 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.height) s.height = *o.height;
   if (o.threads) s.threads = *o.threads;
   if (o.lighting)
-    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, toon, gooch");
+    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, toon, gooch, baked");
   if (o.shading) s.shading = parse_or_throw("--shading", *o.shading, parse_shading_model, "flat, gouraud, phong");
-  if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path");
+  if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path, radiosity");
   if (o.cull) s.cull = parse_or_throw("--cull", *o.cull, parse_cull_mode, "none, back");
   if (o.encoding) s.output = parse_or_throw("--encoding", *o.encoding, parse_output_encoding, "srgb, linear");
   if (o.accelerator) {
@@ -97,6 +98,8 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.exposure) s.exposure = *o.exposure;
   if (o.shadows) s.shadows = *o.shadows;
   if (o.samples_per_pixel) s.samples_per_pixel = *o.samples_per_pixel;
+  if (o.patch_size) s.patch_size = *o.patch_size;
+  if (o.radiosity_threshold) s.radiosity_threshold = *o.radiosity_threshold;
   if (o.seed) s.seed = *o.seed;
   if (o.max_depth) s.max_depth = *o.max_depth;
   if (o.path_brdf) s.path_brdf = parse_or_throw("--path-brdf", *o.path_brdf, parse_path_brdf, "lecture, physical");
@@ -270,6 +273,8 @@ int render_command(const RenderOptions& options) {
     extra = fmt::format(", {} samples per pixel{}, {:.2f} M samples/s", stats.samples_per_pixel,
                         over_time ? " (the --max-seconds budget)" : "", stats.samples_per_second / 1e6);
     stopped = stats.stopped && !over_time;
+  } else if (settings.backend == Backend::radiosity) {
+    extra = render_radiosity_progressively(scene, settings, options.output, options.quiet);
   } else {
     // A big picture takes seconds: say so (render() has no progress of its own to report).
     Progress progress(Progress::mode_for(options.quiet || options.json));

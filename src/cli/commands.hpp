@@ -33,6 +33,7 @@ struct SettingsOverrides {
   std::optional<bool> local_viewer, two_sided;
   std::optional<float> exposure;
   NprOverrides npr;  // --bands, --rim, --outline ... (npr_options.hpp)
+  std::optional<float> patch_size, radiosity_threshold;  // the radiosity back end
 };
 
 // Applies `overrides` to `settings`; throws InputError naming the flag for a bad value.

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cli/bake_command.hpp"
 #include "cli/commands.hpp"
 #include "cli/npr_flags.hpp"
 #include "cli/tool_commands.hpp"
@@ -60,12 +61,14 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s, bool models = true)
   optional_option(app, "--width", s.width, "image width in pixels")->check(CLI::Range(1, kMaxImageSide));
   optional_option(app, "--height", s.height, "image height in pixels")->check(CLI::Range(1, kMaxImageSide));
   if (models) {
-    optional_option(app, "--lighting", s.lighting, "lighting model: lambert, phong, blinn-phong, gl, none (unlit), toon, gooch")
-        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
+    optional_option(app, "--lighting", s.lighting,
+                    "lighting model: lambert, phong, blinn-phong, gl, none (unlit), toon, gooch, baked (the vertex colours a bake stored)")
+        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch", "baked"}));
     optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-    optional_option(app, "--backend", s.backend, "renderer: raster, ray (ray caster) or path (path-traced reference)")
-        ->check(CLI::IsMember({"raster", "ray", "path"}));
+    optional_option(app, "--backend", s.backend,
+                    "renderer: raster, ray (ray caster), path (path-traced reference) or radiosity (progressive refinement)")
+        ->check(CLI::IsMember({"raster", "ray", "path", "radiosity"}));
   }
   optional_option(app, "--cull", s.cull, "face culling: none, back")->check(CLI::IsMember({"none", "back"}));
   optional_option(app, "--encoding", s.encoding,
@@ -97,6 +100,12 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s, bool models = true)
                   "anti-aliasing: samples per pixel on a regular grid, a perfect square (1, 4, 9, 16, ...); "
                   "raster and ray (the path tracer's --spp already anti-alias)")
       ->check(CLI::Range(1, shadelab::kMaxSamples));
+  optional_option(app, "--patch-size", s.patch_size,
+                  "radiosity: the longest patch edge in scene units (default: a 16th of the scene's diagonal)")
+      ->check(kFinite & CLI::PositiveNumber);
+  optional_option(app, "--radiosity-threshold", s.radiosity_threshold,
+                  "radiosity: stop when the unshot power is below this fraction of the power brought in (default 0.01)")
+      ->check(kFinite & CLI::Range(1e-6, 1.0));
   app.add_flag_function("--transparent,!--opaque", [&s](std::int64_t n) { s.transparent = n > 0; },
                         "alpha 0 where nothing was hit (PNG RGBA, EXR); not for .ppm or .pfm");
   shadelab::cli::add_npr_flags(app, s.npr);
@@ -170,13 +179,33 @@ int main(int argc, char** argv) {
                   "write these terms beside -o (or into --output-terms DIR): ambient,diffuse,specular,emission,normal,depth,uv,lights=K,...");
   optional_option(*render_cmd, "--overlay", render.terms.overlay,
                   "draw on the picture: wireframe,vertices,normals,lights,light-vectors=X,Y");
+  int orbit_frames = 0;
+  bool orbit = false;
+  CLI::Option* orbit_flag =
+      render_cmd->add_flag("--orbit", orbit, "a camera flight: --frames pictures turning about the target, OUT-0000.png ...");
+  render_cmd->add_option("--frames", orbit_frames, "frames of the --orbit (a full turn)")->check(CLI::Range(1, 100000))->needs(orbit_flag);
+
+  shadelab::cli::BakeCommandOptions bake;
+  CLI::App* bake_cmd = app.add_subcommand("bake", "store a scene's diffuse, view-independent light at its vertices (.ply or .glb)");
+  bake_cmd->add_option("scene", bake.scene, "a scene file, model or built-in name (default: showcase)");
+  bake_cmd->add_option("-o,--out", bake.output, "output mesh: .ply or .glb")->required();
+  bake_cmd->add_flag("-q,--quiet", bake.quiet, "print nothing on success");
+  bake_cmd->add_option("--tolerance", bake.tolerance, "split an edge whose midpoint's light differs from its ends' mean by more (linear radiance)")
+      ->check(kFinite & CLI::PositiveNumber);
+  bake_cmd->add_option("--subdivisions", bake.max_depth, "at most this many cuts of an input triangle (each makes four)")->check(CLI::Range(0, 12));
+  bake_cmd->add_option("--max-output-triangles", bake.max_triangles, "the triangle budget of the baked mesh")->check(CLI::Range(1, 50'000'000));
+  bake_cmd->add_flag("--indirect", bake.indirect, "add the path tracer's indirect light (--max-depth, --seed)");
+  bake_cmd->add_option("--indirect-samples", bake.indirect_samples, "paths per vertex for --indirect (default 64)")
+      ->check(CLI::Range(1, 1 << 16));
+  add_settings_flags(*bake_cmd, bake.settings);
+  add_limit_flags(*bake_cmd, limits);
 
   shadelab::cli::SheetOptions sheet;
   CLI::App* sheet_cmd = app.add_subcommand("sheet", "render a labelled grid: lighting models x shading models");
   sheet_cmd->add_option("scene", sheet.scene, "a scene file, model or built-in name (default: showcase)");
   sheet_cmd->add_option("-o,--out", sheet.output, "output image")->required();
   sheet_cmd->add_option("--rows", sheet.lighting, "lighting models, one row each")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch"}));
+      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch", "baked"}));
   sheet_cmd->add_option("--columns", sheet.shading, "shading models, one column each")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   sheet_cmd->add_option("--cell-width", sheet.cell_width, "width of one render")->check(CLI::Range(16, 4096));
@@ -248,7 +277,7 @@ int main(int argc, char** argv) {
 
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
-    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, compare, profile, diff, scenes, info or bench (see shadelab --help)\n",
+    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, compare, profile, diff, bake, scenes, info or bench (see shadelab --help)\n",
                  argv[1]);
     return 2;
   }
@@ -268,7 +297,10 @@ int main(int argc, char** argv) {
 
   shadelab::set_input_limits(limits);
   using namespace shadelab::cli;
+  if (render_cmd->parsed() && orbit)
+    return guarded("render", [&] { return orbit_command(render, orbit_frames > 0 ? orbit_frames : 36); });
   if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
+  if (bake_cmd->parsed()) return guarded("bake", [&] { return bake_command(bake); });
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
   if (bench_cmd->parsed()) return guarded("bench", [&] { return bench_command(bench); });
   if (profile_cmd->parsed()) return guarded("profile", [&] { return profile_command(profile); });

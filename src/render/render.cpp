@@ -40,6 +40,10 @@ void validate_settings(const RenderSettings& s) {
       (s.lighting == LightingModel::toon || s.lighting == LightingModel::gooch))
     fail(fmt::format("the path tracer's lecture BRDF takes lambert, phong, blinn-phong or gl, not {}: {} is a display "
                      "model, not a reflectance", to_string(s.lighting), to_string(s.lighting)));
+  if (!(s.patch_size >= 0.0f) || !std::isfinite(s.patch_size) || !(s.radiosity_threshold > 0.0f) ||
+      !(s.radiosity_threshold <= 1.0f))
+    fail(fmt::format("radiosity needs a patch size of 0 (automatic) or more and a threshold in (0, 1]; got {}, {}",
+                     s.patch_size, s.radiosity_threshold));
   if (supersampling_grid(s.samples) == 0)
     fail(fmt::format("samples {} is not a perfect square; expected 1, 4, 9, 16, ... up to {}", s.samples, kMaxSamples));
   const long long side = grid_side(s), big_w = side * s.width, big_h = side * s.height;
