@@ -85,7 +85,7 @@ int compare_command(const CompareOptions& options) {
   for (const std::string& name : order) {
     if (name == "lighting" && !options.lighting.empty())
       axes.push_back(lighting_axis(parse_all("--lighting", options.lighting, parse_lighting_model,
-                                             "lambert, phong, blinn-phong, gl, none, toon, gooch")));
+                                             "lambert, phong, blinn-phong, gl, none, toon, gooch, baked")));
     if (name == "shading" && !options.shading.empty())
       axes.push_back(shading_axis(parse_all("--shading", options.shading, parse_shading_model, "flat, gouraud, phong")));
     if (name == "backend" && !options.backend.empty())
