@@ -60,7 +60,7 @@ if(SHADELAB_HAVE_EMBREE)
   target_compile_definitions(shadelab_ray PRIVATE SHADELAB_HAVE_EMBREE)
 endif()
 shadelab_module(render  PUBLIC_DEPS shadelab_core shadelab_image shadelab_scene shadelab_raster shadelab_ray)
-shadelab_module(tools   PUBLIC_DEPS shadelab_render PRIVATE_DEPS PkgConfig::STB)
+shadelab_module(tools   PUBLIC_DEPS shadelab_render PRIVATE_DEPS PkgConfig::STB fmt::fmt)
 
 # The whole library as one target, for users of the installed package.
 add_library(shadelab INTERFACE)
@@ -68,7 +68,7 @@ add_library(shadelab::shadelab ALIAS shadelab)
 target_link_libraries(shadelab INTERFACE shadelab_core shadelab_image shadelab_scene shadelab_shading
                                          shadelab_raster shadelab_ray shadelab_render shadelab_tools)
 
-add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp)
+add_executable(shadelab_cli src/cli/main.cpp src/cli/commands.cpp src/cli/explain_command.cpp)
 set_target_properties(shadelab_cli PROPERTIES OUTPUT_NAME shadelab)
 target_include_directories(shadelab_cli PRIVATE src)
 target_link_libraries(shadelab_cli PRIVATE shadelab CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

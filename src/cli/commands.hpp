@@ -92,6 +92,16 @@ int bench_command(const BenchOptions& options);
 // `up` ("y" or "z") is the file's up axis, as for render (default: the format's).
 int info_command(const std::string& path, const std::optional<std::string>& up = std::nullopt);
 
+// `shadelab explain SCENE --pixel X,Y`: every number behind one pixel of the render (tools/explain.hpp), as
+// text or (json) one JSON object.
+struct ExplainOptions {
+  std::string scene = "showcase";
+  std::string pixel;  // "X,Y", checked by explain_command
+  bool json = false;
+  SettingsOverrides settings;
+};
+int explain_command(const ExplainOptions& options);
+
 // Runs `body`, turning InputError into one line "shadelab COMMAND: <message>" and exit code 2.
 template <class Body>
 int guarded(const char* command, Body&& body) {

@@ -151,6 +151,15 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--json", bench.json, "print one JSON object");
   add_settings_flags(*bench_cmd, bench.settings);
 
+  shadelab::cli::ExplainOptions explain;
+  CLI::App* explain_cmd = app.add_subcommand(
+      "explain", "print every number behind one pixel: the hit, the normals, each light's terms, the 8-bit value "
+      "(raster and ray back ends at --samples 1; the path tracer and anti-aliased pixels are refused)");
+  explain_cmd->add_option("scene", explain.scene, "a scene file, model or built-in name (default: showcase)");
+  explain_cmd->add_option("--pixel", explain.pixel, "the pixel X,Y (column, row from the top-left)")->required();
+  explain_cmd->add_flag("--json", explain.json, "print one JSON object (docs/explain.md)");
+  add_settings_flags(*explain_cmd, explain.settings);
+
   std::string info_file;
   CLI::App* info_cmd = app.add_subcommand("info", "print what a model file holds: meshes, triangles, materials, bounds, warnings");
   info_cmd->add_option("file", info_file, "a model file: .obj, .gltf, .glb, .stl or .ply")->required();
@@ -160,7 +169,7 @@ int main(int argc, char** argv) {
 
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
-    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, scenes, info or bench (see shadelab --help)\n",
+    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, explain, scenes, info or bench (see shadelab --help)\n",
                  argv[1]);
     return 2;
   }
@@ -182,6 +191,7 @@ int main(int argc, char** argv) {
   if (render_cmd->parsed()) return guarded("render", [&] { return render_command(render); });
   if (sheet_cmd->parsed()) return guarded("sheet", [&] { return sheet_command(sheet); });
   if (bench_cmd->parsed()) return guarded("bench", [&] { return bench_command(bench); });
+  if (explain_cmd->parsed()) return guarded("explain", [&] { return explain_command(explain); });
   if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file, info_up); });
   return guarded("scenes", [] { return scenes_command(); });
 }

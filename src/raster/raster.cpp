@@ -8,6 +8,7 @@
 #include "shadelab/core/error.hpp"
 #include "shadelab/core/transform.hpp"
 #include "shadelab/raster/pipeline.hpp"
+#include "shadelab/raster/probe.hpp"
 #include "shadelab/raster/shaders.hpp"
 #include "shadelab/raster/shadowed_shaders.hpp"
 #include "shadelab/raster/textured_shaders.hpp"
@@ -127,41 +128,41 @@ void GouraudShader::vertex_batch(std::span<const VertexInput> in, std::span<Vary
 
 namespace {
 
-// The built-in shader for the settings' shading model (and, for flat, lighting model), drawn; with shadow
-// maps, its shadowed twin (shadowed_shaders.hpp).
-void draw_object(const ObjectUniforms& u, const RenderSettings& settings, const MeshView& mesh, RenderTarget& target,
-                 const DrawOptions& options, const ShadowMaps* maps) {
+// The built-in shader for the settings' shading model (and, for flat, lighting model), handed to `run`; with
+// shadow maps, its shadowed twin (shadowed_shaders.hpp).
+template <class Run>
+void with_object_shader(const ObjectUniforms& u, const RenderSettings& settings, const ShadowMaps* maps, Run&& run) {
   if (maps) {
     switch (settings.shading) {
       case ShadingModel::flat:
-        if (is_opengl_model(settings.lighting))
-          draw(ShadowedGlFlatShader{GouraudShader{u}, maps}, mesh, target, options);
-        else draw(ShadowedFlatShader{FlatShader{u}, maps}, mesh, target, options);
+        if (is_opengl_model(settings.lighting)) run(ShadowedGlFlatShader{GouraudShader{u}, maps});
+        else run(ShadowedFlatShader{FlatShader{u}, maps});
         return;
-      case ShadingModel::gouraud: draw(ShadowedGouraudShader{GouraudShader{u}, maps}, mesh, target, options); return;
-      case ShadingModel::phong: draw(ShadowedPhongShader{PhongShader{u}, maps}, mesh, target, options); return;
+      case ShadingModel::gouraud: run(ShadowedGouraudShader{GouraudShader{u}, maps}); return;
+      case ShadingModel::phong: run(ShadowedPhongShader{PhongShader{u}, maps}); return;
     }
   }
   switch (settings.shading) {
     case ShadingModel::flat:
-      if (is_opengl_model(settings.lighting)) draw(GlFlatShader{GouraudShader{u}}, mesh, target, options);
-      else draw(FlatShader{u}, mesh, target, options);
+      if (is_opengl_model(settings.lighting)) run(GlFlatShader{GouraudShader{u}});
+      else run(FlatShader{u});
       return;
-    case ShadingModel::gouraud: draw(GouraudShader{u}, mesh, target, options); return;
-    case ShadingModel::phong: draw(PhongShader{u}, mesh, target, options); return;
+    case ShadingModel::gouraud: run(GouraudShader{u}); return;
+    case ShadingModel::phong: run(PhongShader{u}); return;
   }
 }
 
 // An object with maps or vertex colours: the textured shaders (textured_shaders.hpp), shadows or not.
-void draw_textured_object(const ObjectUniforms& u, const TextureUniforms& t, const RenderSettings& settings,
-                          const MeshView& mesh, RenderTarget& target, const DrawOptions& options) {
+template <class Run>
+void with_textured_object_shader(const ObjectUniforms& u, const TextureUniforms& t, const RenderSettings& settings,
+                                 Run&& run) {
   switch (settings.shading) {
     case ShadingModel::flat:
-      if (is_opengl_model(settings.lighting)) draw(TexturedGouraudShader{u, t, true}, mesh, target, options);
-      else draw(TexturedFlatShader{u, t}, mesh, target, options);
+      if (is_opengl_model(settings.lighting)) run(TexturedGouraudShader{u, t, true});
+      else run(TexturedFlatShader{u, t});
       return;
-    case ShadingModel::gouraud: draw(TexturedGouraudShader{u, t, false}, mesh, target, options); return;
-    case ShadingModel::phong: draw(TexturedPhongShader{u, t}, mesh, target, options); return;
+    case ShadingModel::gouraud: run(TexturedGouraudShader{u, t, false}); return;
+    case ShadingModel::phong: run(TexturedPhongShader{u, t}); return;
   }
 }
 
@@ -197,13 +198,15 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Te
   return render_raster(scene, settings, textures, maps ? &*maps : nullptr);
 }
 
-Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
-                    const ShadowMaps* maps) {
+namespace {
+
+// Every object of `scene` drawn into `target`, each with `wrap(shader)` of its built-in shader (the shader
+// itself for a render, a ProbeShader for probe_raster): one loop, so the probe sees the render's draws.
+template <class Wrap>
+void draw_scene(const Scene& scene, const RenderSettings& settings, const TextureSet& textures, const ShadowMaps* maps,
+                RenderTarget& target, Wrap&& wrap) {
   validate_objects(scene, false);
   if (!settings.shadows) maps = nullptr;
-  // Depth is cleared tile by tile as triangles reach it (target.hpp): nothing reads it after the draws
-  // but the coverage below, so the tiles no triangle touched are cleared only for that.
-  RenderTarget target = RenderTarget::with_deferred_depth_clear(settings.width, settings.height, settings.background);
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   const Mat4 view_projection = scene.camera.projection(aspect) * scene.camera.view();
   const std::vector<ShadingLight> lights = prepare_lights(scene.lights);
@@ -229,14 +232,25 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Te
     const ObjectUniforms u =
         make_object_uniforms(view_projection, object.transform, context, scene.materials[object.material]);
     const MeshView view = view_of(completed ? *completed : mesh);
+    const auto run = [&](const auto& shader) { draw(wrap(shader), view, target, options); };
     if (textured) {
       const TextureUniforms t{&object_textures, maps, settings.width, settings.height};
-      draw_textured_object(u, t, settings, view, target, options);
+      with_textured_object_shader(u, t, settings, run);
     } else {
-      draw_object(u, settings, view, target, options, maps);
+      with_object_shader(u, settings, maps, run);
     }
     options.first_primitive_id += static_cast<std::uint32_t>(mesh.triangle_count());
   }
+}
+
+}  // namespace
+
+Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                    const ShadowMaps* maps) {
+  // Depth is cleared tile by tile as triangles reach it (target.hpp): nothing reads it after the draws
+  // but the coverage below, so the tiles no triangle touched are cleared only for that.
+  RenderTarget target = RenderTarget::with_deferred_depth_clear(settings.width, settings.height, settings.background);
+  draw_scene(scene, settings, textures, maps, target, [](const auto& shader) -> const auto& { return shader; });
   // Coverage for a transparent picture: drawn where a fragment passed the depth test (cleared to 1, GL_LESS).
   if (settings.transparent) {
     target.finish_depth_clear(settings.threads);
@@ -244,6 +258,16 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Te
     for (std::size_t i = 0; i < target.depth.size(); ++i) target.colour.alpha[i] = target.depth[i] < 1.0f ? 1.0f : 0.0f;
   }
   return std::move(target.colour);
+}
+
+std::vector<FragmentRecord> probe_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                                         const ShadowMaps* maps, std::span<const PixelCoord> pixels) {
+  ProbeTargets targets(settings.width, settings.height, pixels);
+  RenderTarget target = RenderTarget::with_deferred_depth_clear(settings.width, settings.height, settings.background);
+  draw_scene(scene, settings, textures, maps, target, [&](const auto& shader) {
+    return ProbeShader<std::remove_cvref_t<decltype(shader)>>{&shader, &targets};
+  });
+  return std::move(targets.records);
 }
 
 }  // namespace shadelab

@@ -149,9 +149,12 @@ struct RayCaster {
     if (back) return shade_side(c, world.positions[v], -world.normals[v], m.back);
     return shade_side(c, world.positions[v], world.normals[v], m.front);
   }
+  Vec3 centroid(std::size_t t) const {
+    return (world.positions[world.vertex(t, 0)] + world.positions[world.vertex(t, 1)] + world.positions[world.vertex(t, 2)]) /
+           3.0f;
+  }
   Vec3 face_colour(const ShadingContext& c, std::size_t t, bool back) const {
-    const Vec3 centroid = (world.positions[world.vertex(t, 0)] + world.positions[world.vertex(t, 1)] +
-                           world.positions[world.vertex(t, 2)]) / 3.0f;
+    const Vec3 centroid = this->centroid(t);
     const Material& m = material_of(t);
     if (back) return shade_side(c, centroid, -world.flat_normals[t], m.back);
     return shade_side(c, centroid, world.flat_normals[t], m.front);
@@ -215,7 +218,8 @@ struct RayCaster {
     bool hit = false;  // whether the last trace() saw the scene (coverage for a transparent picture)
   };
 
-  Vec3 trace(const Ray& primary, Scratch& scratch) const {
+  // The colour of the pixel that `primary` goes through; `record`, when given, gets the hit (probe_ray).
+  Vec3 trace(const Ray& primary, Scratch& scratch, RayPixelRecord* record = nullptr) const {
     scratch.hit = false;
     // The rasterizer keeps what lies between the near and far planes (eye-space depth t·(d·forward)).
     const float along = glm::dot(primary.direction, forward);
@@ -234,8 +238,13 @@ struct RayCaster {
     // With two_sided false a back face is lit as the front (OpenGL): only two_sided picks the back side.
     const bool back_side = !front && settings.two_sided;
     const Vec3 p = world.position_at(t, b);
-    if (any_textured && textured(t)) return trace_textured(hit, front, back_side, p, scratch);
-    const Vec3 phong_normal = settings.shading == ShadingModel::phong ? world.normal_at(t, b) : Vec3(0.0f);
+    const bool textured_hit = any_textured && textured(t);
+    const Vec3 phong_normal =
+        settings.shading == ShadingModel::phong && !textured_hit ? world.normal_at(t, b) : Vec3(0.0f);
+    if (record) {
+      *record = RayPixelRecord{true, t, b, p, front, back_side, phong_normal, centroid(t), textured_hit, {}, Vec3(0.0f)};
+    }
+    if (textured_hit) return trace_textured(hit, front, back_side, p, scratch);
 
     // Shadows: which lights reach p. A light behind the Phong normal adds no diffuse or specular
     // anyway, so its shadow ray is skipped.
@@ -339,6 +348,23 @@ struct RayCaster {
 };
 
 }  // namespace
+
+std::vector<RayPixelRecord> probe_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                                      const WorldGeometry& world, std::span<const PixelCoord> pixels) {
+  const RayCaster caster(scene, settings, textures, world);
+  std::vector<RayPixelRecord> records(pixels.size());
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    RayCaster::Scratch scratch{std::vector<float>(caster.lights.size(), 1.0f),
+                               std::vector<ShadingLight>(caster.lights.size()), false};
+    const Ray ray = camera_ray(scene.camera, settings.width, settings.height, static_cast<float>(pixels[i].x) + 0.5f,
+                               static_cast<float>(pixels[i].y) + 0.5f);
+    RayPixelRecord& r = records[i];
+    r.colour = caster.trace(ray, scratch, &r);
+    // The shadow rays' verdicts, as the hit was lit with them (light_visibility).
+    if (r.hit && settings.shadows) r.visibility = scratch.visibility;
+  }
+  return records;
+}
 
 Image render_ray(const Scene& scene, const RenderSettings& settings) {
   // Every texture is read before the first ray: a bad file fails the render up front.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "shadelab/core/transform.hpp"
+#include "shadelab/shading/breakdown.hpp"
 
 namespace shadelab {
 namespace {
@@ -102,15 +103,51 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
   return shade_side(context, position, n, colours_of(material), visibility);
 }
 
-Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceColours& m,
-                std::span<const float> visibility) {
+namespace {
+
+// One light's bracket at a point with normal n, view v and visibility `visible` (breakdown.hpp): the only
+// place where the models' terms are evaluated. A new model adds its case here.
+inline LightTerms light_terms(LightingModel model, const ShadingLight& light, Vec3 to_light, Vec3 n, Vec3 v,
+                              const SurfaceColours& m, float visible) {
+  LightTerms t;
+  t.ambient = m.ambient * light.ambient;
+  if (!(visible > 0.0f)) {  // in shadow: exactly the light with d_l = s_l = 0
+    t.bracket = t.ambient;
+    return t;
+  }
+  t.n_dot_l = glm::dot(n, to_light);
+  t.diffuse = lambert_cosine(n, to_light) * m.diffuse * light.diffuse;
+  if (t.n_dot_l > 0.0f) {  // f = 0 where N·L ≤ 0
+    switch (model) {
+      case LightingModel::lambert:
+      case LightingModel::none: break;
+      case LightingModel::phong: t.specular_cosine = reflection_cosine(n, to_light, v); break;
+      case LightingModel::blinn_phong:
+      case LightingModel::gl: t.specular_cosine = glm::dot(n, half_vector(to_light, v)); break;
+    }
+    if (model != LightingModel::lambert && model != LightingModel::none)
+      t.specular_factor = specular_power(t.specular_cosine, m.shininess);
+    t.specular = t.specular_factor * m.specular * light.specular;
+  }
+  // Unshadowed, the sum keeps the order (a + d) + s, so that images without shadows stay bit-for-bit.
+  t.bracket = visible < 1.0f ? t.ambient + visible * (t.diffuse + t.specular) : t.ambient + t.diffuse + t.specular;
+  return t;
+}
+
+struct LitSum {
+  Vec3 sum{0.0f};     // before the clamp
+  Vec3 colour{0.0f};  // after it (gl, none)
+};
+
+// L = Le + ρa·A + Σ att·spot·bracket_i, then OpenGL's clamp for gl; none: ρd clamped. `record(i, incidence,
+// terms)` sees each light that adds something (att·spot ≠ 0): shade_side() records nothing,
+// explain_shade_side() everything, so the two run the same arithmetic.
+template <class Record>
+inline LitSum sum_light_terms(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceColours& m,
+                              std::span<const float> visibility, Record&& record) {
   // GL_LIGHTING disabled: the current colour, unlit (OpenGL 2.1 §2.14: "the color is ... the current color").
-  if (context.model == LightingModel::none) return glm::clamp(m.diffuse, Vec3(0.0f), Vec3(1.0f));
-  const bool gl = context.model == LightingModel::gl;
-  const bool true_view = (!gl || context.local_viewer) && !context.orthographic;
-  const Vec3 to_eye = context.eye - position;
-  const float eye_distance = glm::length(to_eye);
-  const Vec3 v = true_view && eye_distance > 0.0f ? to_eye / eye_distance : context.infinite_view;
+  if (context.model == LightingModel::none) return {m.diffuse, glm::clamp(m.diffuse, Vec3(0.0f), Vec3(1.0f))};
+  const Vec3 v = view_vector(context, position);
 
   // Le + ρa·A
   Vec3 colour = m.emission + m.ambient * context.global_ambient;
@@ -120,32 +157,29 @@ Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const Surf
     const LightIncidence in = light_incidence(light, position);
     if (in.scale == 0.0f) continue;
     const float visible = i < visibility.size() ? visibility[i] : 1.0f;
-    const Vec3 ambient = m.ambient * light.ambient;
-    if (!(visible > 0.0f)) {  // in shadow: exactly the light with d_l = s_l = 0
-      colour += in.scale * ambient;
-      continue;
-    }
-    const float n_dot_l = glm::dot(n, in.to_light);
-    const Vec3 diffuse = lambert_cosine(n, in.to_light) * m.diffuse * light.diffuse;
-    Vec3 specular_term(0.0f);
-    if (n_dot_l > 0.0f) {  // f = 0 where N·L ≤ 0
-      float specular = 0.0f;
-      switch (context.model) {
-        case LightingModel::lambert:
-        case LightingModel::none: break;
-        case LightingModel::phong: specular = phong_specular(n, in.to_light, v, m.shininess); break;
-        case LightingModel::blinn_phong:
-        case LightingModel::gl: specular = blinn_phong_specular(n, half_vector(in.to_light, v), m.shininess); break;
-      }
-      specular_term = specular * m.specular * light.specular;
-    }
-    // Unshadowed, the sum keeps the order (a + d) + s, so that images without shadows stay bit-for-bit.
-    const Vec3 term = visible < 1.0f ? ambient + visible * (diffuse + specular_term) : ambient + diffuse + specular_term;
-    colour += in.scale * term;
+    const LightTerms terms = light_terms(context.model, light, in.to_light, n, v, m, visible);
+    colour += in.scale * terms.bracket;
+    record(i, in, terms);
   }
   // OpenGL clamps each lit colour to [0,1]; the gl model does the same, on purpose, to match it.
-  if (gl) colour = glm::clamp(colour, Vec3(0.0f), Vec3(1.0f));
-  return colour;
+  if (context.model == LightingModel::gl) return {colour, glm::clamp(colour, Vec3(0.0f), Vec3(1.0f))};
+  return {colour, colour};
+}
+
+}  // namespace
+
+Vec3 view_vector(const ShadingContext& context, Vec3 position) {
+  const bool gl = context.model == LightingModel::gl;
+  const bool true_view = (!gl || context.local_viewer) && !context.orthographic;
+  const Vec3 to_eye = context.eye - position;
+  const float eye_distance = glm::length(to_eye);
+  return true_view && eye_distance > 0.0f ? to_eye / eye_distance : context.infinite_view;
+}
+
+Vec3 shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceColours& m,
+                std::span<const float> visibility) {
+  return sum_light_terms(context, position, n, m, visibility, [](std::size_t, const LightIncidence&, const LightTerms&) {})
+      .colour;
 }
 
 Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Material& material,
@@ -153,6 +187,47 @@ Vec3 shade(const ShadingContext& context, const SurfacePoint& point, const Mater
   if (!point.front_facing && context.two_sided)
     return shade_side(context, point.position, -point.normal, material.back, visibility);
   return shade_side(context, point.position, point.normal, material.front, visibility);
+}
+
+ShadingBreakdown explain_shade_side(const ShadingContext& context, Vec3 position, Vec3 n, const SurfaceColours& m,
+                                    std::span<const float> visibility) {
+  ShadingBreakdown b;
+  b.model = context.model;
+  b.position = position;
+  b.normal = n;
+  b.view = view_vector(context, position);
+  b.colours = m;
+  b.emission = m.emission;
+  b.global_ambient = m.ambient * context.global_ambient;
+  b.lights.resize(context.model == LightingModel::none ? 0 : context.lights.size());
+  for (std::size_t i = 0; i < b.lights.size(); ++i) {  // what the loop skips (att·spot = 0) is still shown
+    const ShadingLight& light = context.lights[i];
+    LightBreakdown& l = b.lights[i];
+    l.incidence = light_incidence(light, position);
+    l.skipped = true;
+    l.visibility = i < visibility.size() ? visibility[i] : 1.0f;
+    if (light.position.w != 0.0f && l.incidence.distance > 0.0f) {
+      l.attenuation = attenuation(light.attenuation, l.incidence.distance);
+      l.spot = spot_factor(light, l.incidence.to_light);
+    }
+  }
+  const LitSum lit = sum_light_terms(context, position, n, m, visibility,
+                                     [&](std::size_t i, const LightIncidence& in, const LightTerms& terms) {
+                                       b.lights[i].skipped = false;
+                                       b.lights[i].terms = terms;
+                                       b.lights[i].contribution = in.scale * terms.bracket;
+                                     });
+  b.sum = lit.sum;
+  b.colour = lit.colour;
+  b.clamped = clamps_colour(context.model);
+  return b;
+}
+
+ShadingBreakdown explain_shade(const ShadingContext& context, const SurfacePoint& point, const Material& material,
+                               std::span<const float> visibility) {
+  if (!point.front_facing && context.two_sided)
+    return explain_shade_side(context, point.position, -point.normal, colours_of(material.back), visibility);
+  return explain_shade_side(context, point.position, point.normal, colours_of(material.front), visibility);
 }
 
 }  // namespace shadelab

@@ -11,6 +11,12 @@
 
 namespace shadelab {
 
+// A pixel of an image: column x from the left, row y from the top.
+struct PixelCoord {
+  int x = 0;
+  int y = 0;
+};
+
 struct Image {
   int width = 0;
   int height = 0;

@@ -4,12 +4,17 @@
 // (pipeline.hpp); a program with its own shaders calls draw() from pipeline.hpp directly.
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "shadelab/image/image.hpp"
 #include "shadelab/raster/shadow_map.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "shadelab/shading/texture.hpp"
 
 namespace shadelab {
+
+struct FragmentRecord;  // probe.hpp
 
 // Renders `scene` with the built-in shaders for settings.lighting and settings.shading; with
 // settings.shadows, with shadow maps of the sizes in `shadow_options` (shadow_map.hpp).
@@ -24,6 +29,11 @@ Image render_raster(const Scene& scene, const RenderSettings& settings, const Te
 // and must then be given.
 Image render_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
                     const ShadowMaps* maps);
+
+// What the fragment stage saw at each of `pixels` in render_raster(scene, settings, textures, maps): the
+// same draws, each shader wrapped in a ProbeShader (probe.hpp). One record per pixel, in order.
+std::vector<FragmentRecord> probe_raster(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                                         const ShadowMaps* maps, std::span<const PixelCoord> pixels);
 
 // The maps of every enabled light of `scene` (shadow_map.hpp) after checking each object's mesh:
 // they depend on the geometry and the lights, not on the camera, the materials or the picture's size.

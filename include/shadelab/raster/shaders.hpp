@@ -47,8 +47,12 @@ struct PhongShader {
     out.set(3, safe_normalize(u.normal_matrix * in.normal));
     return u.model_view_projection * Vec4(in.position, 1.0f);
   }
+  // The point a fragment lights: the interpolated position, the interpolated normal renormalised.
+  static SurfacePoint surface_point(const Varyings<6>& in, const FragmentContext& ctx) {
+    return SurfacePoint{in.vec3(0), safe_normalize(in.vec3(3)), ctx.front_facing};
+  }
   Vec3 fragment(const Varyings<6>& in, const FragmentContext& ctx) const {
-    return shade(*u.context, SurfacePoint{in.vec3(0), safe_normalize(in.vec3(3)), ctx.front_facing}, *u.material);
+    return shade(*u.context, surface_point(in, ctx), *u.material);
   }
   // The same for the visible fragments of one triangle in one tile at once: shade_batch() (SIMD), the
   // colours of fragment() within float rounding (about 1e-6 relative).
@@ -93,12 +97,14 @@ struct FlatShader {
     out.set(0, Vec3(u.model * Vec4(in.position, 1.0f)));
     return u.model_view_projection * Vec4(in.position, 1.0f);
   }
-  Colour primitive(const PrimitiveInput<3>& tri) const {
+  // The point a triangle is lit at: its centroid, with its unit face normal.
+  SurfacePoint lit_point(const PrimitiveInput<3>& tri) const {
     const Vec3 p0 = tri.vertices[0].vec3(0), p1 = tri.vertices[1].vec3(0), p2 = tri.vertices[2].vec3(0);
     const Vec3 centroid = (p0 + p1 + p2) / 3.0f;
     const Vec3 normal = safe_normalize(u.handedness * glm::cross(p1 - p0, p2 - p0));
-    return Colour{shade(*u.context, SurfacePoint{centroid, normal, tri.front_facing}, *u.material)};
+    return SurfacePoint{centroid, normal, tri.front_facing};
   }
+  Colour primitive(const PrimitiveInput<3>& tri) const { return Colour{shade(*u.context, lit_point(tri), *u.material)}; }
   Vec3 fragment(const Varyings<3>&, const FragmentContext&, const Colour& colour) const { return colour.value; }
 };
 

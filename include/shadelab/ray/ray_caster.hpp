@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "shadelab/image/image.hpp"
 #include "shadelab/ray/visibility.hpp"
@@ -36,6 +37,24 @@ Image render_ray(const Scene& scene, const RenderSettings& settings, const Textu
 // objects: the camera, lights and materials may have changed since, not the geometry).
 Image render_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
                  const WorldGeometry& world);
+
+// What the ray back end did at one pixel, for `shadelab explain`: the hit and what its shading read.
+struct RayPixelRecord {
+  bool hit = false;             // false: the background
+  std::size_t triangle = 0;     // in WorldGeometry order (objects in order, each mesh's triangles in order)
+  Vec3 barycentric{0.0f};
+  Vec3 position{0.0f};          // world
+  bool front_facing = true;     // the geometric normal faces the ray
+  bool back_side = false;       // lit with the back material and the flipped normal (two_sided on a back face)
+  Vec3 normal{0.0f};            // Phong shading of an untextured object: the interpolated, renormalised normal
+  Vec3 centroid{0.0f};          // the triangle's centroid, where flat shading lit it (with world.flat_normals)
+  bool textured = false;        // shaded by the textured path (maps or vertex colours)
+  std::vector<float> visibility;  // with shadows: each light's shadow ray, 1 reached, 0 blocked; else empty
+  Vec3 colour{0.0f};            // the pixel's colour, as render_ray() writes it
+};
+// The same rays render_ray(scene, settings, textures, world) traces through `pixels`, recorded.
+std::vector<RayPixelRecord> probe_ray(const Scene& scene, const RenderSettings& settings, const TextureSet& textures,
+                                      const WorldGeometry& world, std::span<const PixelCoord> pixels);
 
 // Ray differentials of the camera's primary rays (Igehy 1999), per pixel step in x and y. Perspective:
 // the ray through pixel (x, y) is eye + t·d(x, y) with d = R·(X·tan(fov/2)·aspect, Y·tan(fov/2), −1)

@@ -78,10 +78,16 @@ struct SurfacePoint {
 // Lambert's cosine law: max(N·L, 0).
 inline float lambert_cosine(Vec3 n, Vec3 l) { return glm::max(glm::dot(n, l), 0.0f); }
 
-// Phong's specular term: max(R·V, 0)^n with R = 2(N·L)N − L, the mirror image of L about N.
-inline float phong_specular(Vec3 n, Vec3 l, Vec3 v, float shininess) {
+// The specular power S = max(cos, 0)^n of a specular cosine (R·V or N·H) and the shininess n.
+inline float specular_power(float cosine, float shininess) { return std::pow(glm::max(cosine, 0.0f), shininess); }
+
+// Phong's specular cosine R·V with R = 2(N·L)N − L, the mirror image of L about N; S = max(R·V, 0)^n.
+inline float reflection_cosine(Vec3 n, Vec3 l, Vec3 v) {
   const Vec3 r = 2.0f * glm::dot(n, l) * n - l;
-  return std::pow(glm::max(glm::dot(r, v), 0.0f), shininess);
+  return glm::dot(r, v);
+}
+inline float phong_specular(Vec3 n, Vec3 l, Vec3 v, float shininess) {
+  return specular_power(reflection_cosine(n, l, v), shininess);
 }
 
 // Blinn's specular term: max(N·H, 0)^n with the half vector H = normalize(L + V).
@@ -90,9 +96,7 @@ inline Vec3 half_vector(Vec3 l, Vec3 v) {
   const float len = glm::length(h);
   return len > 0.0f ? h / len : Vec3(0.0f);
 }
-inline float blinn_phong_specular(Vec3 n, Vec3 h, float shininess) {
-  return std::pow(glm::max(glm::dot(n, h), 0.0f), shininess);
-}
+inline float blinn_phong_specular(Vec3 n, Vec3 h, float shininess) { return specular_power(glm::dot(n, h), shininess); }
 
 // Distance attenuation: 1 / (kc + kl·d + kq·d²).
 inline float attenuation(Vec3 k, float d) {
@@ -115,6 +119,10 @@ struct LightIncidence {
   float scale = 0.0f;     // att·spot
 };
 LightIncidence light_incidence(const ShadingLight& light, Vec3 p);
+
+// The view vector V at `position`: toward the eye, or eye-space +Z (context.infinite_view) for an
+// orthographic camera and for the gl model without the local viewer.
+Vec3 view_vector(const ShadingContext& context, Vec3 position);
 
 // ---- the one shading function -----------------------------------------------------------------
 
