@@ -7,16 +7,23 @@
 
 #include <glm/mat3x3.hpp>
 
+#include "shadelab/raster/pipeline.hpp"
+
 namespace shadelab {
 
 ProbeTargets::ProbeTargets(int w, int h, std::span<const PixelCoord> pixels)
-    : width(w), height(h), slot(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), -1), records(pixels.size()) {
+    : width(w),
+      height(h),
+      slot(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), -1),
+      records(pixels.size()),
+      same_as(pixels.size()) {
   for (std::size_t i = 0; i < pixels.size(); ++i) {
+    same_as[i] = i;
     const PixelCoord p = pixels[i];
     if (p.x < 0 || p.y < 0 || p.x >= w || p.y >= h) continue;  // outside: never covered
-    // A pixel asked for twice is recorded once, in its last slot; the earlier ones stay uncovered copies.
-    slot[static_cast<std::size_t>(p.y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(p.x)] =
-        static_cast<std::int32_t>(i);
+    std::int32_t& s = slot[static_cast<std::size_t>(p.y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(p.x)];
+    if (s >= 0) same_as[i] = static_cast<std::size_t>(s);
+    else s = static_cast<std::int32_t>(i);
   }
 }
 
@@ -33,9 +40,39 @@ std::array<float, 3> perspective_weights(const std::array<Vec4, 3>& clip, int x,
 
 namespace {
 
+// Replays one triangle: its vertex stage returns the given clip positions and passes the given values.
+struct ReplayShader {
+  static constexpr int varying_count = 3;
+  const std::array<Vec4, 3>* clip = nullptr;
+  const std::array<Vec3, 3>* values = nullptr;
+
+  Vec4 vertex(const VertexInput& in, Varyings<3>& out) const {
+    out.set(0, (*values)[in.index]);
+    return (*clip)[in.index];
+  }
+  Vec3 fragment(const Varyings<3>& in, const FragmentContext&) const { return in.vec3(0); }
+};
+
+}  // namespace
+
+std::optional<Vec3> pipeline_interpolation(const std::array<Vec4, 3>& clip, const std::array<Vec3, 3>& values,
+                                           PixelCoord pixel, int width, int height) {
+  const std::array<Vec3, 3> positions{};  // unused: the replay's vertex stage returns `clip`
+  const std::array<std::uint32_t, 3> indices{0, 1, 2};
+  RenderTarget target(width, height);
+  DrawOptions options;
+  options.threads = 1;
+  draw(ReplayShader{&clip, &values}, MeshView{positions, {}, {}, indices}, target, options);
+  if (!(target.depth[target.colour.index(pixel.x, pixel.y)] < 1.0f)) return std::nullopt;
+  return target.colour.at(pixel.x, pixel.y);
+}
+
+namespace {
+
 // The visibilities a shadowed shader computed at the pixel (all 1 where no light is shadowed).
 void record_visibility(LightVisibility& at, bool shadowed, FragmentRecord& r) {
   r.shadow_tested = true;
+  r.relit = shadowed;
   r.visibility.assign(at.count, 1.0f);
   if (shadowed) r.visibility.assign(at.visible().begin(), at.visible().end());
 }
@@ -98,6 +135,7 @@ void describe(const ShadowedGouraudShader& s, const Varyings<12>& in, const Frag
   LightVisibility at;
   const ShadowTriangle smooth = t.smooth();
   record_visibility(at, at.compute(*s.gouraud.u.context, *s.maps, in.vec3(6), t.geometric_normal, nullptr, &smooth), r);
+  if (r.relit) r.weights = ShadowedGouraudShader::barycentrics(t, in.vec3(6));
 }
 
 void describe(const ShadowedFlatShader& s, const Varyings<3>& in, const FragmentContext&, const ShadowedFlatShader::Triangle& t,

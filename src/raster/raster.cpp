@@ -267,6 +267,7 @@ std::vector<FragmentRecord> probe_raster(const Scene& scene, const RenderSetting
   draw_scene(scene, settings, textures, maps, target, [&](const auto& shader) {
     return ProbeShader<std::remove_cvref_t<decltype(shader)>>{&shader, &targets};
   });
+  targets.finish();
   return std::move(targets.records);
 }
 

@@ -21,6 +21,7 @@
 #include "shadelab/ray/world.hpp"
 #include "shadelab/render/render.hpp"
 #include "shadelab/render/renderer.hpp"
+#include "shadelab/shading/shade_batch.hpp"
 #include "shadelab/shading/texture.hpp"
 
 namespace shadelab {
@@ -124,6 +125,19 @@ ShadingBreakdown explain_side(const ShadingContext& context, const Material& m, 
               : explain_shade_side(context, p, n, colours_of(m.front), visibility);
 }
 
+// What the rasterizer's SIMD shading (shade_batch) gives for one point lit on the chosen side, the normal
+// already oriented: the render's own evaluation of the inputs the breakdown explains.
+Vec3 batched_colour(const ShadingContext& context, Vec3 p, Vec3 lit_normal, const SurfaceColours& colours,
+                    std::span<const float> visibility) {
+  ShadingContext side = context;
+  side.two_sided = false;  // the side is chosen, and the normal flipped, by the caller (as shade_oriented does)
+  float px = p.x, py = p.y, pz = p.z, nx = lit_normal.x, ny = lit_normal.y, nz = lit_normal.z, r = 0, g = 0, b = 0;
+  const auto one = [](float& f) { return std::span<float>(&f, 1); };
+  shade_batch(side, PointBatch{one(px), one(py), one(pz), one(nx), one(ny), one(nz), {}}, colours,
+              ColourBatch{one(r), one(g), one(b)}, visibility);
+  return Vec3(r, g, b);
+}
+
 const char* kTexturedNote =
     "this object has texture maps or vertex colours: the diffuse texel and the vertex colour scale rho_a and rho_d "
     "(shading/surface.hpp); the per-term breakdown of textured surfaces is not shown yet, only the render's value";
@@ -136,7 +150,7 @@ Vec3 seen_point(const std::array<Vec3, 3>& corners, const std::array<float, 3>& 
 }
 
 PixelExplanation explain_fragment(const Scene& scene, const RenderSettings& settings, const ShadingContext& context,
-                                  const FragmentRecord& r) {
+                                  PixelCoord pixel, const FragmentRecord& r) {
   PixelExplanation e;
   e.radiance = r.covered ? r.colour : settings.background;
   if (!r.covered) return e;
@@ -159,7 +173,8 @@ PixelExplanation explain_fragment(const Scene& scene, const RenderSettings& sett
       e.position = r.point.position;
       e.interpolated_normal = r.interpolated_normal;
       e.at_point = explain_shade(context, r.point, material, visibility);
-      e.explained = e.at_point->colour;
+      e.explained = r.batched ? batched_colour(context, r.point.position, e.at_point->normal, e.at_point->colours, visibility)
+                              : e.at_point->colour;
       return e;
     case LitAt::centroid:
       e.position = seen_point(world_corners(scene, at), r.weights);
@@ -183,11 +198,28 @@ PixelExplanation explain_fragment(const Scene& scene, const RenderSettings& sett
     v.weight = provoking ? 1.0f : r.weights[k];
     v.lighting = explain_side(context, material, v.position, v.normal, back, visibility);
     // A shadowed pixel re-lights its vertices (shadowed_shaders.hpp); the vertex stage's colours are unshadowed.
-    const bool shadowed = std::find(r.visibility.begin(), r.visibility.end(), 0.0f) != r.visibility.end();
-    if (!shadowed) v.rendered = r.vertex_colour[k];
-    e.explained += v.weight * v.lighting.colour;
+    v.colour = v.lighting.colour;
+    if (!r.relit) {
+      v.rendered = r.vertex_colour[k];
+      if (r.batched) v.colour = batched_colour(context, v.position, v.lighting.normal, v.lighting.colours, {});
+    }
     e.vertices.push_back(std::move(v));
   }
+  if (provoking) {
+    e.explained = e.vertices.front().colour;
+    return e;
+  }
+  const std::array<Vec3, 3> colours{e.vertices[0].colour, e.vertices[1].colour, e.vertices[2].colour};
+  if (r.relit) {  // a shadowed pixel: the shader's own sum, with the 3D barycentrics it took (shadowed_shaders.hpp)
+    for (std::size_t k = 0; k < 3; ++k) e.explained += r.weights[k] * colours[k];
+    return e;
+  }
+  // Σ weight·colour, evaluated as the rasterizer interpolates (its planes in float): the same triangle
+  // through the pipeline with these vertex colours.
+  const std::optional<Vec3> interpolated =
+      pipeline_interpolation(r.clip, colours, pixel, settings.width, settings.height);
+  e.explained = interpolated ? *interpolated
+                             : r.weights[0] * colours[0] + r.weights[1] * colours[1] + r.weights[2] * colours[2];
   return e;
 }
 
@@ -235,7 +267,8 @@ PixelExplanation explain_hit(const Scene& scene, const RenderSettings& settings,
     v.normal = world.normals[w];
     v.weight = provoking ? 1.0f : r.barycentric[k];  // the hit's barycentrics: perspective-correct by construction
     v.lighting = explain_side(context, material, v.position, v.normal, r.back_side, visibility);
-    sum += v.weight * v.lighting.colour;
+    v.colour = v.lighting.colour;
+    sum += v.weight * v.colour;
     e.vertices.push_back(std::move(v));
   }
   e.explained = provoking ? e.vertices.front().lighting.colour : sum;
@@ -259,7 +292,8 @@ std::vector<PixelExplanation> explain_pixels(const Scene& input, const RenderSet
     std::optional<ShadowMaps> maps;
     if (settings.shadows) maps = build_scene_shadow_maps(scene, settings.threads);
     const std::vector<FragmentRecord> records = probe_raster(scene, settings, textures, maps ? &*maps : nullptr, pixels);
-    for (const FragmentRecord& r : records) out.push_back(explain_fragment(scene, settings, context, r));
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+      out.push_back(explain_fragment(scene, settings, context, pixels[i], records[i]));
   } else {
     const WorldGeometry world = build_world_geometry(scene, settings.threads, resolve_accelerator(settings.accelerator));
     const std::vector<RayPixelRecord> records = probe_ray(scene, settings, textures, world, pixels);

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct FragmentRecord {
   Vec3 colour{0.0f};               // what the fragment stage returned, as written to the picture
   std::array<Vec4, 3> clip{};      // the (unclipped) triangle's clip-space vertices, in submission order
   std::array<float, 3> weights{};  // perspective-correct barycentrics of the pixel centre in that triangle
+  bool batched = false;            // the shader shades in SIMD (a batched vertex or fragment stage: shade_batch)
   int varying_count = 0;
   std::array<float, kMaxVaryings> varyings{};  // as interpolated for the fragment
 
@@ -48,12 +50,21 @@ struct FragmentRecord {
   std::array<Vec3, 3> vertex_colour{};  // vertices / provoking vertex: as the vertex stage lit them (side by facing)
   Vec3 interpolated_colour{0.0f};     // vertices: the interpolated colour
   bool shadow_tested = false;         // the shader has shadow maps: `visibility` holds the pixel's per light
+  bool relit = false;                 // a light is shadowed here: the shader lit again with `visibility` (Gouraud:
+                                      // the vertices, interpolated with `weights` = the 3D barycentrics of `point`)
   std::vector<float> visibility;
 };
 
 // Perspective-correct barycentrics of pixel (x, y)'s centre in a triangle of clip-space vertices `clip`
 // (Olano & Greer 1997): e = A⁻¹·(X, Y, 1), A = the columns (x, y, w) of the three vertices, b = e / Σe.
 std::array<float, 3> perspective_weights(const std::array<Vec4, 3>& clip, int x, int y, int width, int height);
+
+// The pipeline's own interpolation of `values` (one per vertex, in submission order) over a triangle of
+// clip-space vertices `clip`, at `pixel` of a width × height target: the triangle drawn alone with draw(),
+// so through the same clipping, setup and perspective-correct plane evaluation as in the render (what a
+// fragment of a Gouraud triangle got, to the last bit). Empty where the triangle does not cover the pixel.
+std::optional<Vec3> pipeline_interpolation(const std::array<Vec4, 3>& clip, const std::array<Vec3, 3>& values,
+                                           PixelCoord pixel, int width, int height);
 
 // ---- describe(): how each built-in shader reads its inputs ---------------------------------------------
 
@@ -83,8 +94,14 @@ struct ProbeTargets {
   int height = 0;
   std::vector<std::int32_t> slot;      // per pixel: its record's index, or −1
   std::vector<FragmentRecord> records;  // one per probed pixel, in the order asked
+  std::vector<std::size_t> same_as;     // a pixel asked for twice is recorded once: the index of its record
 
   ProbeTargets(int w, int h, std::span<const PixelCoord> pixels);
+  // After the draw: every repeated pixel's record copied from its first.
+  void finish() {
+    for (std::size_t i = 0; i < records.size(); ++i)
+      if (same_as[i] != i) records[i] = records[same_as[i]];
+  }
   FragmentRecord* at(int x, int y) {
     const std::int32_t i = slot[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
     return i < 0 ? nullptr : &records[static_cast<std::size_t>(i)];
@@ -158,6 +175,7 @@ struct ProbeShader {
     r.colour = colour;
     r.clip = p.input.clip_positions;
     r.weights = perspective_weights(r.clip, ctx.x, ctx.y, targets->width, targets->height);
+    r.batched = HasVertexBatch<S> || BatchFragmentShader<S>;
     r.varying_count = varying_count;
     for (int i = 0; i < varying_count; ++i) r.varyings[static_cast<std::size_t>(i)] = in[i];
     describe(*shader, in, ctx, p.inner, p.input, r);

@@ -107,19 +107,26 @@ struct ShadowedGouraudShader {
     const ShadowTriangle smooth = t.smooth();
     if (!visibility.compute(context, *maps, p, t.geometric_normal, nullptr, &smooth))
       return ctx.front_facing ? in.vec3(0) : in.vec3(3);
-    // b_k = ((p_k+1 − p) × (p_k+2 − p))·n / |n|², n = (p1 − p0) × (p2 − p0): p's barycentrics in the triangle.
-    const float area = glm::dot(t.geometric_normal, t.geometric_normal);
+    const std::array<float, 3> weight = barycentrics(t, p);
     const bool back = !ctx.front_facing && context.two_sided;
     const Material& m = *gouraud.u.material;
     Vec3 colour(0.0f);
     for (std::size_t k = 0; k < 3; ++k) {
-      const Vec3 a = t.position[(k + 1) % 3] - p, b = t.position[(k + 2) % 3] - p;
-      const float weight = area > 0.0f ? glm::dot(glm::cross(a, b), t.geometric_normal) / area : 1.0f / 3.0f;
       const Vec3 vertex_colour = back ? shade_side(context, t.position[k], -t.normal[k], m.back, visibility.visible())
                                       : shade_side(context, t.position[k], t.normal[k], m.front, visibility.visible());
-      colour += weight * vertex_colour;
+      colour += weight[k] * vertex_colour;
     }
     return colour;
+  }
+  // b_k = ((p_k+1 − p) × (p_k+2 − p))·n / |n|², n = (p1 − p0) × (p2 − p0): p's barycentrics in the triangle.
+  static std::array<float, 3> barycentrics(const Triangle& t, Vec3 p) {
+    const float area = glm::dot(t.geometric_normal, t.geometric_normal);
+    std::array<float, 3> b;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Vec3 e0 = t.position[(k + 1) % 3] - p, e1 = t.position[(k + 2) % 3] - p;
+      b[k] = area > 0.0f ? glm::dot(glm::cross(e0, e1), t.geometric_normal) / area : 1.0f / 3.0f;
+    }
+    return b;
   }
 };
 

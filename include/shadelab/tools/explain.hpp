@@ -41,7 +41,9 @@ struct VertexExplanation {
   Vec3 normal{0.0f};              // world, unit
   float weight = 0.0f;            // its share of the pixel: the perspective-correct barycentric (1 for gl flat)
   ShadingBreakdown lighting;      // the vertex colour, term by term
-  std::optional<Vec3> rendered;   // raster: the colour the vertex stage computed (SIMD), for comparison
+  Vec3 colour{0.0f};              // the vertex colour the pixel interpolates: the render's evaluation of these
+                                  // inputs (the rasterizer's SIMD shade_batch, or lighting.colour where it is scalar)
+  std::optional<Vec3> rendered;   // raster: the colour the vertex stage itself computed, for comparison
 };
 
 struct PixelExplanation {
@@ -67,7 +69,10 @@ struct PixelExplanation {
   std::vector<VertexExplanation> vertices;    // vertices: all three; provoking vertex: that one
   std::vector<float> visibility;              // with shadows: per light at the pixel (1 lit, 0 shadowed)
 
-  Vec3 explained{0.0f};  // what the terms add up to (Gouraud: Σ weight·vertex colour)
+  // What the explanation adds up to: the lit point's sum (at_point->colour), or Σ weight·vertex colour — each
+  // evaluated as the render evaluates it: where the rasterizer shades in SIMD (Phong shading, Gouraud
+  // vertices), shade_batch() of the same inputs, which the scalar breakdown matches within about 1e-6.
+  Vec3 explained{0.0f};
   Vec3 radiance{0.0f};   // the value the render wrote at the pixel (linear, before exposure)
   float exposure = 0.0f;  // EV; the gain is 2^exposure
   Vec3 linear{0.0f};      // radiance·2^EV: the .pfm / .exr value
