@@ -111,11 +111,11 @@ inline LightTerms light_terms(LightingModel model, const ShadingLight& light, Ve
                               const SurfaceColours& m, float visible) {
   LightTerms t;
   t.ambient = m.ambient * light.ambient;
+  t.n_dot_l = glm::dot(n, to_light);
   if (!(visible > 0.0f)) {  // in shadow: exactly the light with d_l = s_l = 0
     t.bracket = t.ambient;
     return t;
   }
-  t.n_dot_l = glm::dot(n, to_light);
   t.diffuse = lambert_cosine(n, to_light) * m.diffuse * light.diffuse;
   if (t.n_dot_l > 0.0f) {  // f = 0 where N·L ≤ 0
     switch (model) {
@@ -196,6 +196,7 @@ ShadingBreakdown explain_shade_side(const ShadingContext& context, Vec3 position
   b.position = position;
   b.normal = n;
   b.view = view_vector(context, position);
+  b.infinite_viewer = context.orthographic || (context.model == LightingModel::gl && !context.local_viewer);
   b.colours = m;
   b.emission = m.emission;
   b.global_ambient = m.ambient * context.global_ambient;

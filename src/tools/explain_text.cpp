@@ -22,23 +22,27 @@ const Light* enabled_light(const Scene& scene, std::size_t i) {
   return nullptr;
 }
 
+// The light as the scene gives it, and where its colours a_l, d_l, s_l come from (lighting.hpp).
 std::string light_name(const Scene& scene, std::size_t i) {
   const Light* light = enabled_light(scene, i);
   if (!light) return "light";
   struct Namer {
     std::string operator()(const PointLight& p) const {
-      return fmt::format("point light at {}, power {} W, colour {}", v3(p.position), num(p.power), v3(p.color));
+      return fmt::format("point light at {}, power {} W, colour {}; d_l = s_l = power*colour/(4*pi^2), a_l = 0",
+                         v3(p.position), num(p.power), v3(p.color));
     }
     std::string operator()(const DirectionalLight& d) const {
-      return fmt::format("directional light along {}, irradiance {}, colour {}", v3(d.direction), num(d.intensity), v3(d.color));
+      return fmt::format("directional light along {}, irradiance {}, colour {}; d_l = s_l = irradiance*colour/pi, a_l = 0",
+                         v3(d.direction), num(d.intensity), v3(d.color));
     }
     std::string operator()(const SpotLight& s) const {
-      return fmt::format("spot light at {} toward {}, power {} W, cutoff {} deg, exponent {}", v3(s.position),
-                         v3(s.direction), num(s.power), num(s.cutoff), num(s.exponent));
+      return fmt::format("spot light at {} toward {}, power {} W, cutoff {} deg, exponent {}; d_l = s_l = "
+                         "power*colour/(4*pi^2), a_l = 0",
+                         v3(s.position), v3(s.direction), num(s.power), num(s.cutoff), num(s.exponent));
     }
     std::string operator()(const GlLight& g) const {
-      return fmt::format("OpenGL light, position {}", fmt::format("({:.6g}, {:.6g}, {:.6g}, {:.6g})", g.position.x,
-                                                                  g.position.y, g.position.z, g.position.w));
+      return fmt::format("OpenGL light at ({:.6g}, {:.6g}, {:.6g}, {:.6g}) (w = 0: a direction); a_l, d_l, s_l as given",
+                         g.position.x, g.position.y, g.position.z, g.position.w);
     }
   };
   return std::visit(Namer{}, light->source);
@@ -54,7 +58,7 @@ std::string_view specular_name(LightingModel m) {
 }
 
 // One lit point: the material, Le, ρa·A, each light, the sum and the clamp.
-void write_breakdown(std::string& out, const ShadingBreakdown& b, const Scene& scene, const std::string& indent) {
+void write_breakdown(std::string& out, const ShadingBreakdown& b, const Scene& scene, bool shadows, const std::string& indent) {
   const auto line = [&](const std::string& text) { out += indent + text + "\n"; };
   const SurfaceColours& m = b.colours;
   if (b.model == LightingModel::none) {
@@ -62,7 +66,9 @@ void write_breakdown(std::string& out, const ShadingBreakdown& b, const Scene& s
     line(fmt::format("rho_d = {}  ->  L = {}", v3(m.diffuse), v3(b.colour)));
     return;
   }
-  line(fmt::format("P = {}   N = {}   V = {}", v3(b.position), v3(b.normal), v3(b.view)));
+  line(fmt::format("P = {}   N = {}   V = {}  ({})", v3(b.position), v3(b.normal), v3(b.view),
+                   b.infinite_viewer ? "the eye-space +Z axis: OpenGL without GL_LIGHT_MODEL_LOCAL_VIEWER, or an orthographic camera"
+                                     : "normalize(eye - P)"));
   line(fmt::format("material: rho_a = {}, rho_d = {}, rho_s = {}, shininess n = {}, emission Le = {}", v3(m.ambient),
                    v3(m.diffuse), v3(m.specular), num(m.shininess), v3(m.emission)));
   line("L = Le + rho_a*A + sum over lights of att*spot*(rho_a*a_l + v*(rho_d*max(N.L,0)*d_l + rho_s*S*s_l))");
@@ -75,15 +81,33 @@ void write_breakdown(std::string& out, const ShadingBreakdown& b, const Scene& s
     if (i < lights.size())
       line(fmt::format("    a_l = {}, d_l = {}, s_l = {}", v3(lights[i].ambient), v3(lights[i].diffuse), v3(lights[i].specular)));
     line(fmt::format("    L = {} (toward the light), distance d = {}", v3(l.incidence.to_light), num(l.incidence.distance)));
-    line(fmt::format("    attenuation att = 1/(kc + kl*d + kq*d^2) = {}, spot factor = {}, att*spot = {}", num(l.attenuation),
-                     num(l.spot), num(l.incidence.scale)));
+    if (std::isinf(l.incidence.distance)) {
+      line("    a directional light: no attenuation and no cone, att*spot = 1");
+    } else {
+      const Vec3 k = i < lights.size() ? lights[i].attenuation : Vec3(1.0f, 0.0f, 0.0f);
+      const float d = l.incidence.distance;
+      line(fmt::format("    attenuation att = 1/(kc + kl*d + kq*d^2) = 1/({} + {}*{} + {}*{}^2) = {}", num(k.x), num(k.y), num(d),
+                       num(k.z), num(d), num(l.attenuation)));
+      line(fmt::format("    spot factor = {}   ({}), att*spot = {}", num(l.spot),
+                       i < lights.size() && lights[i].spot_cos_cutoff > -1.0f
+                           ? "(-L.spot_direction)^exponent inside the cone, 0 outside"
+                           : "no cone",
+                       num(l.incidence.scale)));
+    }
     if (l.skipped) {
       line("    att*spot = 0: this light adds nothing here");
       continue;
     }
-    line(fmt::format("    shadow visibility v = {}", num(l.visibility)));
+    line(shadows ? fmt::format("    shadow visibility v = {}   (1: the light reaches the point, 0: it is blocked)", num(l.visibility))
+                 : "    shadow visibility v = 1   (shadows are off: every light reaches every point)");
     const LightTerms& t = l.terms;
     line(fmt::format("    N.L = {}", num(t.n_dot_l)));
+    if (!(l.visibility > 0.0f)) {
+      line("    in shadow: only its ambient term counts (the diffuse and specular terms need the light to arrive)");
+      line(fmt::format("    ambient   att*spot*rho_a*a_l              = {}", v3(l.incidence.scale * t.ambient)));
+      line(fmt::format("    this light adds                           = {}", v3(l.contribution)));
+      continue;
+    }
     if (!specular_name(b.model).empty()) {
       if (t.n_dot_l > 0.0f)
         line(fmt::format("    {} = {}, S = max({}, 0)^n = {}", specular_name(b.model), num(t.specular_cosine),
@@ -140,10 +164,14 @@ std::string explanation_text(const PixelExplanation& e, const Scene& scene) {
                "the triangle, with its own normal, as glShadeModel(GL_FLAT))\n";
         break;
     }
-    if (e.at_point) write_breakdown(out, *e.at_point, scene, "  ");
+    const bool shadows = !e.visibility.empty();
+    if (e.at_point) write_breakdown(out, *e.at_point, scene, shadows, "  ");
     for (const VertexExplanation& v : e.vertices) {
       out += fmt::format("  vertex {} of the mesh, weight {}:\n", v.index, num(v.weight));
-      write_breakdown(out, v.lighting, scene, "    ");
+      write_breakdown(out, v.lighting, scene, shadows, "    ");
+      if (v.colour != v.lighting.colour)
+        out += fmt::format("    the rasterizer lights vertices in SIMD (shade_batch): the same inputs give c{} = {}\n", v.index,
+                           v3(v.colour));
       if (v.rendered) out += fmt::format("    (the vertex stage's own value: {})\n", v3(*v.rendered));
     }
     if (e.lit_where == LitWhere::vertices) {
@@ -152,8 +180,13 @@ std::string explanation_text(const PixelExplanation& e, const Scene& scene) {
       out += fmt::format("  interpolated: {} = {}\n", terms, v3(e.explained));
     }
   }
-  out += fmt::format("value: the render wrote L = {} (linear radiance; the terms above add up to {})\n", v3(e.radiance),
-                     v3(e.explained));
+  out += fmt::format("value: the render wrote L = {} (linear radiance)\n", v3(e.radiance));
+  if (e.hit && !e.textured) {
+    out += fmt::format("  the explanation adds up to {}", v3(e.explained));
+    if (e.at_point && e.at_point->colour != e.explained)
+      out += " (the rasterizer shades pixels in SIMD, shade_batch: the scalar terms above differ by float rounding)";
+    out += "\n";
+  }
   out += fmt::format("  exposure {} EV: L*2^EV = {}  (the value a .pfm or .exr holds)\n", num(e.exposure), v3(e.linear));
   if (e.srgb)
     out += fmt::format("  sRGB curve (12.92c below 0.0031308, else 1.055c^(1/2.4) - 0.055): {}\n", v3(e.encoded));

@@ -43,6 +43,7 @@ struct ShadingBreakdown {
   Vec3 position{0.0f};
   Vec3 normal{0.0f};     // N as lit (flipped on a two-sided back face)
   Vec3 view{0.0f};       // V
+  bool infinite_viewer = false;  // V is eye-space +Z everywhere (gl without the local viewer, an orthographic camera)
   SurfaceColours colours;
   Vec3 emission{0.0f};        // Le
   Vec3 global_ambient{0.0f};  // ρa·A
