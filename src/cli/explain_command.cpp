@@ -90,12 +90,13 @@ nlohmann::json json_of(const PixelExplanation& e) {
     j["geometric_normal"] = json_of(e.geometric_normal);
     if (e.interpolated_normal) j["interpolated_normal"] = json_of(*e.interpolated_normal);
     j["textured"] = e.textured;
+    if (e.mapped_normal) j["mapped_normal"] = json_of(*e.mapped_normal);
     j["lit_at"] = to_string(e.lit_where);
     if (!e.visibility.empty()) j["visibility"] = e.visibility;
     // The lit point's terms at the top level (Phong, flat: one sum; gl flat: the provoking vertex's).
     if (e.at_point) j.update(json_of(*e.at_point));
     else if (e.vertices.size() == 1) j.update(json_of(e.vertices.front().lighting));
-    if (e.lit_where == LitWhere::vertices) {
+    if (e.lit_where == LitWhere::vertices && !e.vertices.empty()) {
       nlohmann::json vertices = nlohmann::json::array();
       for (const VertexExplanation& v : e.vertices) {
         nlohmann::json vj = json_of(v.lighting);

@@ -157,4 +157,18 @@ void describe(const ShadowedGlFlatShader& s, const Varyings<12>& in, const Fragm
   record_visibility(at, at.compute(*s.per_vertex.u.context, *s.maps, in.vec3(0), t.geometric_normal, nullptr, &t.smooth), r);
 }
 
+void describe(const TexturedPhongShader& s, const Varyings<15>& in, const FragmentContext& ctx,
+              const TexturedPhongShader::Face& face, const PrimitiveInput<15>&, FragmentRecord& r) {
+  const auto [point, side] = s.lit_surface(in, ctx, face);
+  r.described = true;
+  r.lit_at = LitAt::pixel;
+  r.point = point;
+  r.interpolated_normal = in.vec3(5);
+  r.textured_side = side;
+  if (!s.t.maps) return;
+  LightVisibility at;
+  record_visibility(at, at.compute(*s.u.context, *s.t.maps, point.position, face.geometric_normal, &side.normal, &face.smooth),
+                    r);
+}
+
 }  // namespace shadelab

@@ -242,9 +242,9 @@ struct RayCaster {
     const Vec3 phong_normal =
         settings.shading == ShadingModel::phong && !textured_hit ? world.normal_at(t, b) : Vec3(0.0f);
     if (record) {
-      *record = RayPixelRecord{true, t, b, p, front, back_side, phong_normal, centroid(t), textured_hit, {}, Vec3(0.0f)};
+      *record = RayPixelRecord{true, t, b, p, front, back_side, phong_normal, centroid(t), textured_hit, {}, {}, Vec3(0.0f)};
     }
-    if (textured_hit) return trace_textured(hit, front, back_side, p, scratch);
+    if (textured_hit) return trace_textured(hit, front, back_side, p, scratch, record);
 
     // Shadows: which lights reach p. A light behind the Phong normal adds no diffuse or specular
     // anyway, so its shadow ray is skipped.
@@ -300,7 +300,8 @@ struct RayCaster {
   }
 
   // A hit on an object with maps or vertex colours, shaded as the textured raster shaders do.
-  Vec3 trace_textured(const TriangleHit& hit, bool front, bool back_side, Vec3 p, Scratch& scratch) const {
+  Vec3 trace_textured(const TriangleHit& hit, bool front, bool back_side, Vec3 p, Scratch& scratch,
+                      RayPixelRecord* record) const {
     const std::size_t t = hit.triangle;
     const Vec3 b = hit.barycentric;
     const MaterialTextures& maps = textures.of(world.triangle_material[t]);
@@ -313,6 +314,10 @@ struct RayCaster {
         a.footprint = footprint;
         const SurfacePoint point{p, world.normal_at(t, b), front};
         const TexturedSide side = resolve_surface(context, point, material_of(t), maps, a);
+        if (record) {
+          record->normal = point.normal;
+          record->textured_side = side;
+        }
         const ShadingContext& c = shadow_context(t, b, p, front, &side.normal, scratch, shadowed);
         return shade_side(c, p, side.normal, side.colours);
       }

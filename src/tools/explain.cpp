@@ -138,9 +138,19 @@ Vec3 batched_colour(const ShadingContext& context, Vec3 p, Vec3 lit_normal, cons
   return Vec3(r, g, b);
 }
 
+// A textured Phong pixel: the side's colours (ρa, ρd times the texel and the vertex colour) and its normal
+// after the normal and bump maps, lit as the textured shaders light them (shade_side).
+void explain_mapped(const ShadingContext& context, const SurfacePoint& point, const TexturedSide& side,
+                    std::span<const float> visibility, PixelExplanation& e) {
+  e.mapped_normal = side.normal;
+  e.at_point = explain_shade_side(context, point.position, side.normal, side.colours, visibility);
+  e.explained = e.at_point->colour;
+}
+
 const char* kTexturedNote =
     "this object has texture maps or vertex colours: the diffuse texel and the vertex colour scale rho_a and rho_d "
-    "(shading/surface.hpp); the per-term breakdown of textured surfaces is not shown yet, only the render's value";
+    "(shading/surface.hpp); under Gouraud and flat shading the lit colour is split into a part the diffuse texel "
+    "multiplies and one it does not, which is not broken down yet: only the render's value is shown";
 
 // ---- raster ----------------------------------------------------------------------------------------
 
@@ -168,6 +178,13 @@ PixelExplanation explain_fragment(const Scene& scene, const RenderSettings& sett
   }
   e.visibility = r.visibility;
   const std::span<const float> visibility(r.visibility);
+  if (r.textured_side) {  // textured Phong: the terms with the maps applied (surface.hpp), scalar as the shader
+    e.textured = true;
+    e.position = r.point.position;
+    e.interpolated_normal = r.interpolated_normal;
+    explain_mapped(context, r.point, *r.textured_side, visibility, e);
+    return e;
+  }
   switch (r.lit_at) {
     case LitAt::pixel:
       e.position = r.point.position;
@@ -235,6 +252,11 @@ PixelExplanation explain_hit(const Scene& scene, const RenderSettings& settings,
   describe_hit(scene, at, r.front_facing, r.back_side, e);
   e.position = r.position;
   e.lit_where = lit_where(settings);
+  if (r.textured_side) {
+    e.textured = true;
+    explain_mapped(context, SurfacePoint{r.position, r.normal, r.front_facing}, *r.textured_side, r.visibility, e);
+    return e;
+  }
   if (r.textured) {
     e.textured = true;
     e.explained = r.colour;

@@ -146,8 +146,17 @@ std::string explanation_text(const PixelExplanation& e, const Scene& scene) {
     if (e.interpolated_normal)
       out += fmt::format("  interpolated normal   n  = {}, |n| = {}; shading normal N = n/|n|\n", v3(*e.interpolated_normal),
                          num(glm::length(*e.interpolated_normal)));
-    if (!e.textured && e.lit_where == LitWhere::pixel)
+    if (e.mapped_normal && e.at_point) {
+      const Vec3 plain = e.interpolated_normal ? glm::normalize(*e.interpolated_normal) : *e.mapped_normal;
+      const bool same = *e.mapped_normal == plain || *e.mapped_normal == -plain;
+      out += same ? "  the maps leave the normal alone (no normal or bump map)\n"
+                  : fmt::format("  normal / bump mapping moved the shading normal to N' = {}, {} degrees from n/|n|\n",
+                                v3(*e.mapped_normal),
+                                num(glm::degrees(std::acos(glm::clamp(std::abs(glm::dot(*e.mapped_normal, plain)), 0.0f, 1.0f)))));
+      out += "  the diffuse map and the vertex colour multiply rho_a and rho_d (the material line below shows them applied)\n";
+    } else if (!e.textured && e.lit_where == LitWhere::pixel) {
       out += "  no bump or normal map: the shading normal is the interpolated vertex normal\n";
+    }
     for (const std::string& note : e.notes) out += "  note: " + note + "\n";
     switch (e.lit_where) {
       case LitWhere::pixel: out += "lit at the pixel (Phong shading: the lighting sum evaluated here)\n"; break;
@@ -181,7 +190,7 @@ std::string explanation_text(const PixelExplanation& e, const Scene& scene) {
     }
   }
   out += fmt::format("value: the render wrote L = {} (linear radiance)\n", v3(e.radiance));
-  if (e.hit && !e.textured) {
+  if (e.hit && (e.at_point || !e.vertices.empty())) {
     out += fmt::format("  the explanation adds up to {}", v3(e.explained));
     if (e.at_point && e.at_point->colour != e.explained)
       out += " (the rasterizer shades pixels in SIMD, shade_batch: the scalar terms above differ by float rounding)";

@@ -51,7 +51,8 @@ void expect_explains(const std::string& scene, const std::string& flags, const R
     EXPECT_EQ(j.at("background").size(), 3u);
     return;
   }
-  if (j.at("textured").get<bool>()) {  // the value, not yet the terms: a note says so
+  if (!j.contains("lights") && !j.contains("vertices")) {  // textured Gouraud / flat: the value, not the terms
+    EXPECT_TRUE(j.at("textured").get<bool>()) << where;
     EXPECT_FALSE(j.at("notes").empty()) << where;
     return;
   }
@@ -114,12 +115,17 @@ TEST(ExplainCli, WorksOnASceneFileAndAModelFile) {
       for (const auto& [x, y] : {std::pair{40, 30}, std::pair{36, 22}, std::pair{40, 55}, std::pair{0, 0}})
         expect_explains(file, flags, files, x, y);
     }
-  // The textured floor says what it leaves out.
-  const auto floor = run_shadelab("explain " + quote(scene) + " --pixel 40,57 --width 80 --height 60 --json");
-  ASSERT_EQ(floor.exit_code, 0) << floor.output;
-  const nlohmann::json j = nlohmann::json::parse(floor.output);
-  EXPECT_TRUE(j.at("textured").get<bool>()) << floor.output;
-  EXPECT_FALSE(j.at("notes").empty());
+  // The textured floor: under Phong shading its terms with the texel applied; under Gouraud a note says what
+  // it leaves out.
+  const auto phong = run_shadelab("explain " + quote(scene) + " --pixel 40,57 --width 80 --height 60 --json");
+  ASSERT_EQ(phong.exit_code, 0) << phong.output;
+  const nlohmann::json j = nlohmann::json::parse(phong.output);
+  EXPECT_TRUE(j.at("textured").get<bool>()) << phong.output;
+  EXPECT_EQ(j.at("mapped_normal").size(), 3u) << phong.output;
+  EXPECT_FALSE(j.at("lights").empty()) << phong.output;
+  const auto gouraud = run_shadelab("explain " + quote(scene) + " --pixel 40,57 --width 80 --height 60 --json --shading gouraud");
+  ASSERT_EQ(gouraud.exit_code, 0) << gouraud.output;
+  EXPECT_FALSE(nlohmann::json::parse(gouraud.output).at("notes").empty()) << gouraud.output;
 }
 
 TEST(ExplainCli, TextNamesTheFormulasAndABackgroundPixelSaysSo) {

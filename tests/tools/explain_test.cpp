@@ -11,9 +11,13 @@
 
 #include "shadelab/core/error.hpp"
 #include "shadelab/image/encode.hpp"
+#include "shadelab/image/io.hpp"
 #include "shadelab/render/render.hpp"
+#include "shadelab/core/transform.hpp"
 #include "shadelab/scene/load.hpp"
+#include "shadelab/scene/primitives.hpp"
 #include "shadelab/tools/explain.hpp"
+#include "support/support.hpp"
 
 namespace shadelab {
 namespace {
@@ -131,6 +135,58 @@ TEST(Explain, ShadowsTwoSidedLightingAndExposureAreExplainedToo) {
                                                      std::string(to_string(lighting)) + " " + std::string(to_string(shading)));
         }
   }
+}
+
+// A sphere over a floor, both with a diffuse map (tests/data) and a bump map of ripples written here.
+Scene bumpy_scene() {
+  const std::string heights = (test::output_dir() / "ripples.png").string();
+  Image ripples(16, 16);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) ripples.at(x, y) = Vec3(0.5f + 0.5f * std::sin(0.8f * static_cast<float>(x + 2 * y)));
+  write_image(heights, ripples, EncodeSettings{0.0f, OutputEncoding::linear});
+  Scene scene = make_builtin_scene("spheres");
+  scene.meshes = {make_sphere(1.0f, 24, 12), make_plane(Vec2(6.0f))};
+  Material m;
+  m.name = "bumpy";
+  m.front.specular = Vec3(0.5f);
+  m.front.shininess = 24.0f;
+  m.front.diffuse_map = test::data_path("models/textures/red.png").string();
+  m.front.bump_map = heights;
+  m.front.bump_scale = 0.05f;
+  m.back = m.front;
+  scene.materials = {m};
+  scene.objects = {Object{0, 0, Mat4(1.0f)}, Object{1, 0, translate(Vec3(0.0f, -1.0f, 0.0f))}};
+  scene.camera.eye = Vec3(0.0f, 1.5f, 5.0f);
+  scene.camera.target = Vec3(0.0f);
+  return scene;
+}
+
+TEST(Explain, TexturedAndBumpMappedPixelsUnderPhongShadingAreExplainedTermByTerm) {
+  std::mt19937 random(11);
+  const Scene scene = bumpy_scene();
+  int bumped = 0;
+  for (Backend backend : kBackends)
+    for (bool shadows : {false, true}) {
+      RenderSettings s = scene.settings;
+      s.width = 80;
+      s.height = 60;
+      s.backend = backend;
+      s.shading = ShadingModel::phong;
+      s.shadows = shadows;
+      const Image image = render(scene, s);
+      const std::vector<PixelCoord> pixels = pick_pixels(random, s.width, s.height, 16);
+      for (const PixelExplanation& e : explain_pixels(scene, s, pixels)) {
+        const std::string where = std::string(to_string(backend)) + (shadows ? " shadows" : "") + " pixel " +
+                                  std::to_string(e.pixel.x) + "," + std::to_string(e.pixel.y);
+        EXPECT_EQ(e.radiance, image.at(e.pixel.x, e.pixel.y)) << where;
+        expect_close(e.explained, e.radiance, where);  // the textured shaders are scalar: the same sum
+        if (!e.hit) continue;
+        ASSERT_TRUE(e.textured && e.at_point && e.mapped_normal) << where;
+        EXPECT_EQ(*e.mapped_normal, e.at_point->normal) << where;  // the lit normal is the mapped one
+        if (e.interpolated_normal && glm::dot(*e.mapped_normal, glm::normalize(*e.interpolated_normal)) < 0.9999f) ++bumped;
+      }
+    }
+  EXPECT_GT(bumped, 0) << "the bump map should tilt some raster pixels' normals";
 }
 
 TEST(Explain, ABackgroundPixelSaysSoAndGivesTheBackground) {

@@ -18,6 +18,7 @@
 #include "shadelab/raster/shader.hpp"
 #include "shadelab/raster/shaders.hpp"
 #include "shadelab/raster/shadowed_shaders.hpp"
+#include "shadelab/raster/textured_shaders.hpp"
 #include "shadelab/raster/tile.hpp"
 
 namespace shadelab {
@@ -53,6 +54,7 @@ struct FragmentRecord {
   bool relit = false;                 // a light is shadowed here: the shader lit again with `visibility` (Gouraud:
                                       // the vertices, interpolated with `weights` = the 3D barycentrics of `point`)
   std::vector<float> visibility;
+  std::optional<TexturedSide> textured_side;  // textured Phong: the side's colours and normal after the maps
 };
 
 // Perspective-correct barycentrics of pixel (x, y)'s centre in a triangle of clip-space vertices `clip`
@@ -85,6 +87,8 @@ void describe(const ShadowedGouraudShader& s, const Varyings<12>& in, const Frag
               const ShadowedGouraudShader::Triangle& t, const PrimitiveInput<12>& tri, FragmentRecord& r);
 void describe(const ShadowedFlatShader& s, const Varyings<3>& in, const FragmentContext& ctx,
               const ShadowedFlatShader::Triangle& t, const PrimitiveInput<3>& tri, FragmentRecord& r);
+void describe(const TexturedPhongShader& s, const Varyings<15>& in, const FragmentContext& ctx,
+              const TexturedPhongShader::Face& face, const PrimitiveInput<15>& tri, FragmentRecord& r);
 void describe(const ShadowedGlFlatShader& s, const Varyings<12>& in, const FragmentContext& ctx,
               const ShadowedGlFlatShader::Triangle& t, const PrimitiveInput<12>& tri, FragmentRecord& r);
 

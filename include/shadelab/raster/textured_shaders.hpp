@@ -116,8 +116,12 @@ struct TexturedPhongShader {
                                {safe_normalize(tri.vertices[0].vec3(5)), safe_normalize(tri.vertices[1].vec3(5)),
                                 safe_normalize(tri.vertices[2].vec3(5))}}};
   }
-  Vec3 fragment(const Varyings<15>& in, const FragmentContext& ctx, const Face& face) const {
-    const ShadingContext& context = *u.context;
+  // What a fragment lights: the interpolated point, and the material side with the maps applied there.
+  struct LitSurface {
+    SurfacePoint point;
+    TexturedSide side;
+  };
+  LitSurface lit_surface(const Varyings<15>& in, const FragmentContext& ctx, const Face& face) const {
     const SurfacePoint point{in.vec3(0), safe_normalize(in.vec3(5)), ctx.front_facing};
     SurfaceAttributes a;
     a.uv = in.vec2(3);
@@ -126,7 +130,11 @@ struct TexturedPhongShader {
     a.dp_dv = face.frame.dp_dv;
     a.tangent = Vec4(in.vec3(8), in[11]);
     a.colour = in.vec3(12);
-    const TexturedSide side = resolve_surface(context, point, *u.material, *t.textures, a);
+    return LitSurface{point, resolve_surface(*u.context, point, *u.material, *t.textures, a)};
+  }
+  Vec3 fragment(const Varyings<15>& in, const FragmentContext& ctx, const Face& face) const {
+    const ShadingContext& context = *u.context;
+    const auto [point, side] = lit_surface(in, ctx, face);
     if (t.maps) {
       LightVisibility visibility;
       if (visibility.compute(context, *t.maps, point.position, face.geometric_normal, &side.normal, &face.smooth))

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "shadelab/ray/world.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "shadelab/shading/lighting.hpp"
+#include "shadelab/shading/surface.hpp"
 #include "shadelab/shading/texture.hpp"
 
 namespace shadelab {
@@ -46,9 +48,10 @@ struct RayPixelRecord {
   Vec3 position{0.0f};          // world
   bool front_facing = true;     // the geometric normal faces the ray
   bool back_side = false;       // lit with the back material and the flipped normal (two_sided on a back face)
-  Vec3 normal{0.0f};            // Phong shading of an untextured object: the interpolated, renormalised normal
+  Vec3 normal{0.0f};            // Phong shading: the interpolated, renormalised normal (before any map)
   Vec3 centroid{0.0f};          // the triangle's centroid, where flat shading lit it (with world.flat_normals)
   bool textured = false;        // shaded by the textured path (maps or vertex colours)
+  std::optional<TexturedSide> textured_side;  // textured Phong: the side's colours and normal after the maps
   std::vector<float> visibility;  // with shadows: each light's shadow ray, 1 reached, 0 blocked; else empty
   Vec3 colour{0.0f};            // the pixel's colour, as render_ray() writes it
 };

@@ -62,7 +62,8 @@ struct PixelExplanation {
   Vec3 position{0.0f};          // the world point the pixel sees (raster: interpolated; ray: the hit)
   Vec3 geometric_normal{0.0f};  // unit (p1 − p0) × (p2 − p0) of the world triangle
   std::optional<Vec3> interpolated_normal;  // Phong: the interpolated vertex normal before renormalising
-  bool textured = false;        // maps or vertex colours: the terms are not broken down (see `notes`)
+  bool textured = false;        // maps or vertex colours (broken down under Phong shading only; else see `notes`)
+  std::optional<Vec3> mapped_normal;  // textured Phong: the lit side's normal after the normal and bump maps
 
   LitWhere lit_where = LitWhere::pixel;
   std::optional<ShadingBreakdown> at_point;   // pixel and centroid: the sum, term by term
