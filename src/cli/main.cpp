@@ -267,6 +267,15 @@ int main(int argc, char** argv) {
   add_settings_flags(*bench_cmd, bench.settings);
   add_limit_flags(*bench_cmd, limits);
 
+  shadelab::cli::ExplainOptions explain;
+  CLI::App* explain_cmd = app.add_subcommand(
+      "explain", "print every number behind one pixel: the hit, the normals, each light's terms, the 8-bit value "
+      "(raster and ray back ends at --samples 1; the path tracer and anti-aliased pixels are refused)");
+  explain_cmd->add_option("scene", explain.scene, "a scene file, model or built-in name (default: showcase)");
+  explain_cmd->add_option("--pixel", explain.pixel, "the pixel X,Y (column, row from the top-left)")->required();
+  explain_cmd->add_flag("--json", explain.json, "print one JSON object (docs/explain.md)");
+  add_settings_flags(*explain_cmd, explain.settings);
+
   std::string info_file;
   CLI::App* info_cmd = app.add_subcommand("info", "print what a model file holds: meshes, triangles, materials, bounds, warnings");
   info_cmd->add_option("file", info_file, "a model file: .obj, .gltf, .glb, .stl or .ply")->required();
@@ -277,7 +286,7 @@ int main(int argc, char** argv) {
 
   // CLI11 would call a misspelt command a missing one; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !known_command(app, argv[1])) {
-    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, compare, profile, diff, bake, scenes, info or bench (see shadelab --help)\n",
+    std::fprintf(stderr, "shadelab: unknown command '%s'; expected render, sheet, compare, profile, diff, explain, bake, scenes, info or bench (see shadelab --help)\n",
                  argv[1]);
     return 2;
   }
@@ -315,6 +324,7 @@ int main(int argc, char** argv) {
     return guarded("compare", [&] { return compare_command(compare); });
   }
   if (diff_cmd->parsed()) return guarded("diff", [&] { return diff_command(diff); });
+  if (explain_cmd->parsed()) return guarded("explain", [&] { return explain_command(explain); });
   if (info_cmd->parsed()) return guarded("info", [&] { return info_command(info_file, info_up); });
   return guarded("scenes", [] { return scenes_command(); });
 }
