@@ -243,9 +243,11 @@ ShadingBreakdown explain_shade_side(const ShadingContext& context, Vec3 position
   b.view = view_vector(context, position);
   b.infinite_viewer = context.orthographic || (context.model == LightingModel::gl && !context.local_viewer);
   b.colours = m;
-  b.emission = m.emission;
-  b.global_ambient = m.ambient * context.global_ambient;
-  b.lights.resize(context.model == LightingModel::none ? 0 : context.lights.size());
+  // What each model's sum is made of: none and baked are one colour, unlit; gooch has no ambient term.
+  const bool unlit = context.model == LightingModel::none || context.model == LightingModel::baked;
+  b.emission = context.model == LightingModel::baked ? Vec3(0.0f) : m.emission;
+  b.global_ambient = unlit || context.model == LightingModel::gooch ? Vec3(0.0f) : m.ambient * context.global_ambient;
+  b.lights.resize(unlit ? 0 : context.lights.size());
   for (std::size_t i = 0; i < b.lights.size(); ++i) {  // what the loop skips (att·spot = 0) is still shown
     const ShadingLight& light = context.lights[i];
     LightBreakdown& l = b.lights[i];

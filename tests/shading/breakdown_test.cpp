@@ -14,7 +14,8 @@ namespace {
 using namespace shadelab;
 
 constexpr LightingModel kModels[] = {LightingModel::lambert, LightingModel::phong, LightingModel::blinn_phong,
-                                     LightingModel::gl, LightingModel::none};
+                                     LightingModel::gl,      LightingModel::none,  LightingModel::toon,
+                                     LightingModel::gooch,   LightingModel::baked};
 
 Vec3 random_unit(std::mt19937& rng) {
   std::normal_distribution<float> g;
@@ -65,7 +66,7 @@ TEST(ShadingBreakdown, EqualsShadeSideBitForBitOnRandomPointsUnderEveryModel) {
       const ShadingBreakdown b = explain_shade_side(c, p, n, m, visibility);
       const Vec3 expected = shade_side(c, p, n, m, visibility);
       ASSERT_EQ(b.colour, expected) << "trial " << trial << " model " << to_string(model);
-      if (model == LightingModel::none) continue;
+      if (model == LightingModel::none || model == LightingModel::baked) continue;
       ASSERT_EQ(b.lights.size(), lights.size());
       Vec3 sum = b.emission + b.global_ambient;
       for (const LightBreakdown& l : b.lights) sum += l.contribution;

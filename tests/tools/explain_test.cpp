@@ -23,7 +23,8 @@ namespace shadelab {
 namespace {
 
 constexpr LightingModel kLighting[] = {LightingModel::lambert, LightingModel::phong, LightingModel::blinn_phong,
-                                       LightingModel::gl, LightingModel::none};
+                                       LightingModel::gl,      LightingModel::none,  LightingModel::toon,
+                                       LightingModel::gooch};
 constexpr ShadingModel kShading[] = {ShadingModel::flat, ShadingModel::gouraud, ShadingModel::phong};
 constexpr Backend kBackends[] = {Backend::raster, Backend::ray};
 
