@@ -86,6 +86,24 @@ TEST(Lecture, TheCornellSceneRendersThroughThePathTracer) {
   EXPECT_EQ(shadelab::read_image(out.string()).width, 32);
 }
 
+// The command each scene file names (and `shadelab scenes` prints) is what a student will type: it must run.
+TEST(Lecture, TheCommandEverySceneNamesRuns) {
+  const fs::path dir = shadelab::test::output_dir();
+  for (const std::string& name : lecture_names()) {
+    std::ifstream in(lecture_folder() / (name + ".json"));
+    const nlohmann::json scene = nlohmann::json::parse(in);
+    ASSERT_TRUE(scene.contains("command")) << name;
+    std::string command = scene["command"].get<std::string>();
+    const std::string prefix = "shadelab ";
+    ASSERT_EQ(command.rfind(prefix, 0), 0u) << name << ": " << command;
+    command = command.substr(prefix.size());
+    if (command.rfind("compare", 0) == 0 && command.find("path") != std::string::npos) command += " --spp 4 --width 64 --height 48";
+    const auto run = shadelab::test::run_program(
+        "/bin/sh", "-c " + quote("cd " + quote(dir.string()) + " && exec " + quote(SHADELAB_BINARY) + " " + command));
+    EXPECT_EQ(run.exit_code, 0) << name << ": shadelab " << command << "\n" << run.output;
+  }
+}
+
 TEST(Lecture, AnUnknownLectureSceneIsOneClearLine) {
   const fs::path out = shadelab::test::output_dir() / "nope.png";
   expect_clean_failure(run_shadelab("render lecture/no-such-scene -o " + quote(out.string())), "lecture/no-such-scene");
