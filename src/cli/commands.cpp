@@ -79,7 +79,12 @@ void check_output_is_not_an_input(const std::string& output, const Scene& scene)
 void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
   if (o.width) s.width = *o.width;
   if (o.height) s.height = *o.height;
-  if (o.threads) s.threads = *o.threads;
+  if (o.threads) {
+    s.threads = *o.threads;
+    if (s.threads > kMaxThreadsPerCore * hardware_threads())
+      std::fprintf(stderr, "shadelab: warning: --threads %d is more than %d per core; using %d\n", s.threads,
+                   kMaxThreadsPerCore, resolve_threads(s.threads));
+  }
   if (o.lighting)
     s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, toon, gooch, baked");
   if (o.shading) s.shading = parse_or_throw("--shading", *o.shading, parse_shading_model, "flat, gouraud, phong");

@@ -45,7 +45,7 @@ CLI::Option* optional_vec3(CLI::App& app, const std::string& name, std::optional
       .add_option_function<std::vector<float>>(
           name, [&target](const std::vector<float>& v) { target = shadelab::Vec3(v[0], v[1], v[2]); }, help)
       ->expected(3)
-      ->check(kFinite)
+      ->check(kFinite & CLI::NonNegativeNumber)  // a colour, as a scene file's (one rule for both)
       ->type_name("R G B");
 }
 

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -45,7 +46,11 @@ struct Job {
 void run_on_new_threads(Job& job, std::size_t workers) {
   std::vector<std::jthread> pool;
   pool.reserve(workers - 1);
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back([&job] { job.work(); });
+  try {
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back([&job] { job.work(); });
+  } catch (const std::system_error&) {
+    // Out of threads (EAGAIN: a ulimit, a container's pids limit): the ones started, and this one, do it all.
+  }
   job.work();
 }  // jthreads join here
 
@@ -53,7 +58,11 @@ class WorkerPool {
  public:
   explicit WorkerPool(std::size_t size) {
     threads_.reserve(size);
-    for (std::size_t i = 0; i < size; ++i) threads_.emplace_back([this] { serve(); });
+    try {
+      for (std::size_t i = 0; i < size; ++i) threads_.emplace_back([this] { serve(); });
+    } catch (const std::system_error&) {
+      // A smaller pool: size() says how many started, and parallel_for asks no more of it.
+    }
   }
   ~WorkerPool() {
     {
@@ -127,7 +136,9 @@ WorkerPool& worker_pool() {
 
 int hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-int resolve_threads(int requested) { return requested > 0 ? requested : hardware_threads(); }
+int resolve_threads(int requested) {
+  return requested > 0 ? std::min(requested, kMaxThreadsPerCore * hardware_threads()) : hardware_threads();
+}
 
 void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& body) {
   const std::size_t workers = std::min<std::size_t>(count, static_cast<std::size_t>(resolve_threads(threads)));

@@ -529,6 +529,15 @@ OutputEncoding write_image(const std::string& path, const Image& linear, const E
   // Float formats keep values above 1 (and the extended sRGB curve there); 8-bit formats clamp in
   // quantize_8bit.
   const Image encoded = apply_encoding(linear, resolved);
+  // The last check before any byte is written: a NaN or an infinity (numbers that overflow single precision,
+  // an exposure too large for them) is never written as if it were a picture.
+  std::size_t not_finite = 0;
+  for (const Vec3& p : encoded.pixels) not_finite += !is_finite(p);
+  for (float a : encoded.alpha) not_finite += !std::isfinite(a);
+  if (not_finite > 0)
+    fail(path, std::to_string(not_finite) +
+                   " values are not finite (NaN or infinity): the scene's numbers, or the exposure, overflow single "
+                   "precision; nothing was written");
   std::string bytes;
   switch (format) {
     case ImageFormat::png: bytes = encode_png(path, encoded); break;

@@ -24,6 +24,8 @@ void validate_settings(const RenderSettings& s) {
          std::to_string(kMaxImageSide) + " on each side");
   if (!is_finite(s.ambient) || !is_finite(s.background) || !std::isfinite(s.exposure))
     fail("ambient, background and exposure must be finite numbers");
+  if (glm::any(glm::lessThan(s.ambient, Vec3(0.0f))) || glm::any(glm::lessThan(s.background, Vec3(0.0f))))
+    fail("ambient and background are colours: expected each channel 0 or more");
   if (s.threads < 0 || s.threads > 1024) fail("threads must be between 0 (all cores) and 1024");
   if (s.samples_per_pixel < 1 || s.max_depth < 1)
     fail(fmt::format("the path tracer needs at least 1 sample per pixel and a depth of 1; got spp {}, max_depth {}",

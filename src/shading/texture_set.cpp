@@ -4,6 +4,7 @@
 // Must not touch: sampling (texture.cpp), file formats (the image module's read_image).
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <utility>
@@ -82,6 +83,15 @@ struct Loader {
                          "cannot read the texture: " + (e.message().empty() ? std::string(e.what()) : e.message()));
       }
       count(path, image);
+      // A float file may hold NaN or infinite texels: they would spread through every filter tap and into
+      // the picture. Read as 0, with a warning.
+      std::size_t not_finite = 0;
+      for (Vec3& texel : image.pixels)
+        for (int c = 0; c < 3; ++c)
+          if (!std::isfinite(texel[c])) texel[c] = 0.0f, ++not_finite;
+      if (not_finite > 0)
+        set.warnings.push_back(path + ": " + std::to_string(not_finite) +
+                               " texel values are not finite (NaN or infinity); read as 0");
       const TextureEncoding stored = is_float_file(path) ? TextureEncoding::linear : encoding;
       set.textures.push_back(Texture::from_image(image, stored));
       texture = &set.textures.back();

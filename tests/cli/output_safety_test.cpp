@@ -89,3 +89,24 @@ TEST(OutputSafety, SigtermDuringAProgressiveRenderLeavesAWholePictureAndNoTempor
 }
 
 }  // namespace
+
+namespace {
+
+TEST(MachineLimits, ThreadsPastFourPerCoreAreCappedWithAWarning) {
+  const std::filesystem::path dir = shadelab::test::output_dir();
+  const auto r = shadelab::test::run_shadelab("render showcase --threads 1024 --width 32 --height 24 -o " +
+                                              shadelab::test::quote((dir / "t.png").string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: --threads 1024 is more than 4 per core; using"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "t.png"));
+}
+
+TEST(MachineLimits, ANegativeColourIsRefusedOnTheCommandLineAsInAScene) {
+  const std::filesystem::path dir = shadelab::test::output_dir();
+  shadelab::test::expect_clean_failure(
+      shadelab::test::run_shadelab("render showcase --background -1 -1 -1 -o " + shadelab::test::quote((dir / "b.png").string())),
+      "--background");
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.png"));
+}
+
+}  // namespace

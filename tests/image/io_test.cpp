@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -474,6 +475,31 @@ TEST(MalformedFiles, TruncatedExr) {
   const fs::path dir = test::output_dir();
   Image image(8, 4, Vec3(0.5f, 2.0f, 0.25f));
   expect_every_truncation_refused(dir, "t.exr", image, 3);
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(ImageIo, ANonFinitePixelIsNeverWrittenInAnyFormat) {
+  const std::filesystem::path dir = test::output_dir();
+  for (const char* name : {"nan.png", "nan.pfm", "nan.exr", "nan.ppm"}) {
+    Image image(4, 4, Vec3(0.5f));
+    image.pixels[5] = Vec3(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f);
+    image.pixels[6] = Vec3(std::numeric_limits<float>::infinity());
+    const std::string path = (dir / name).string();
+    try {
+      write_image(path, image);
+      ADD_FAILURE() << name << " was written";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("2 values are not finite"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(path)) << name;
+  }
+  // An exposure that takes finite values past the float range is caught the same way.
+  EXPECT_THROW(write_image((dir / "bright.pfm").string(), Image(2, 2, Vec3(3e38f)), EncodeSettings{64.0f, {}}), InputError);
 }
 
 }  // namespace

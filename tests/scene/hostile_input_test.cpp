@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -213,6 +214,28 @@ TEST(HostileImage, TheScenesTexturesAreHeldToOneTotal) {
   const std::string error = refused_quickly([&] { load_textures(scene); });
   EXPECT_NE(error.find("t2.png: the scene's textures (decoded, in bytes) needs 3600, over the limit of 2400"), std::string::npos)
       << error;
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(HostileImage, NonFiniteTexelsAreReadAsZeroWithAWarning) {
+  const std::filesystem::path dir = test::output_dir();
+  // A PFM by hand (write_image refuses to write NaN): 2 × 1, little-endian (scale −1), one NaN, one +inf.
+  std::string pfm = "PF\n2 1\n-1\n";
+  for (float f : {std::nanf(""), 0.5f, 0.5f, 0.25f, std::numeric_limits<float>::infinity(), 0.25f}) test::append(pfm, f);
+  test::write_file(dir / "bad.pfm", pfm);
+  Scene scene;
+  Material m;
+  m.front.diffuse_map = (dir / "bad.pfm").string();
+  scene.materials.push_back(m);
+  const TextureSet set = load_textures(scene);
+  ASSERT_EQ(set.textures.size(), 1u);
+  ASSERT_EQ(set.warnings.size(), 1u);
+  EXPECT_NE(set.warnings[0].find("2 texel values are not finite"), std::string::npos) << set.warnings[0];
 }
 
 }  // namespace

@@ -15,7 +15,12 @@ namespace shadelab {
 // The number of hardware threads (at least 1).
 int hardware_threads();
 
-// A requested thread count resolved: 0 means all hardware threads.
+// At most this many threads per hardware thread: more only cost memory and switching (and may not start).
+inline constexpr int kMaxThreadsPerCore = 4;
+
+// A requested thread count resolved: 0 means all hardware threads; more than kMaxThreadsPerCore per
+// hardware thread is capped there. A thread the system refuses to start is not an error: the work runs on
+// the threads that did start.
 int resolve_threads(int requested);
 
 // Calls body(i) for every i in [0, count), on `threads` threads (0: all cores; 1: the calling thread only).
