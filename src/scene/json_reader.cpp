@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <set>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -27,6 +30,66 @@ std::string exception_detail(const std::string& what) {
   return what.substr(start);
 }
 
+// Duplicate keys: nlohmann keeps the last of them silently, so a scene file's earlier value would vanish.
+// The parse callback sees every key; a stack of the objects and arrays open at the moment gives the JSON
+// path of the one that repeats ("materials.red.diffuse", "lights[2].position").
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(const std::string& file) : file_(file) {}
+
+  bool operator()(int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        enter_value();
+        frames_.push_back(Frame{event == Event::array_start, -1, {}, {}});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        if (!frames_.empty()) frames_.pop_back();
+        break;
+      case Event::key: {
+        Frame& f = frames_.back();
+        std::string key = parsed.get<std::string>();
+        if (!f.keys.insert(key).second) {
+          f.key = key;
+          throw InputError(file_, path(), "the key appears twice in this object (expected each key once)");
+        }
+        f.key = std::move(key);
+        break;
+      }
+      case Event::value: enter_value(); break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    long index = -1;
+    std::set<std::string> keys;
+    std::string key;
+  };
+  void enter_value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (f.array) {
+        p += "[" + std::to_string(f.index) + "]";
+      } else {
+        if (!p.empty()) p += '.';
+        p += f.key;
+      }
+    }
+    return p;
+  }
+  const std::string& file_;
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 std::string line_and_column(const std::string& text, std::size_t byte) {
@@ -45,7 +108,8 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
 
 nlohmann::json parse_document(const std::string& text, const std::string& file) {
   try {
-    return nlohmann::json::parse(text);
+    DuplicateKeyCheck duplicates(file);
+    return nlohmann::json::parse(text, std::ref(duplicates));
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte counts the bytes read, so the offending character is the one before it.
     const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;

@@ -181,3 +181,25 @@ TEST(SceneJsonErrors, TheToonAndOutlineSettingsOutOfRange) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(SceneJsonErrors, ADuplicateKeyIsAnErrorNamingItsPath) {
+  EXPECT_TRUE(test::throws_input_error(
+      [] { parse_scene_json(R"({"materials": {"a": {"diffuse": [1, 0, 0], "diffuse": [0, 1, 0]}}})", "d.json"); },
+      "materials.a.diffuse", "the key appears twice"));
+  EXPECT_TRUE(test::throws_input_error(
+      [] {
+        parse_scene_json(R"({"lights": [{"type": "point"}, {"type": "point", "position": [0, 1, 0], "type": "spot"}]})",
+                         "d.json");
+      },
+      "lights[1].type", "the key appears twice"));
+  EXPECT_TRUE(test::throws_input_error([] { parse_scene_json(R"({"settings": {}, "settings": {}})", "d.json"); }, "settings",
+                                       "the key appears twice"));
+  // The same key in two objects is no repeat.
+  EXPECT_NO_THROW(parse_scene_json(R"({"materials": {"a": {"shininess": 5}, "b": {"shininess": 6}}})", "d.json"));
+}
+
+}  // namespace
+}  // namespace shadelab
