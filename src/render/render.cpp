@@ -2,6 +2,8 @@
 // Renderer (renderer.cpp, which picks the back end and supersamples).
 #include "shadelab/render/render.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 
@@ -55,10 +57,47 @@ void validate_settings(const RenderSettings& s) {
                      s.width, s.height, s.samples, big_w, big_h, kMaxImageSide, kMaxSupersampledPixels));
 }
 
+// The camera in the precision the renderers use (float): values a double accepts but float cannot hold
+// apart give a black picture, not an error, unless they are refused here — whatever brought the camera
+// (a scene file, a glTF camera, a framed model, the library).
+//   eye, target, up finite; |target − eye| and |up × (target − eye)| clear of 0 relative to the scene's
+//   scale; 1e-20 ≤ near < far, far/near ≤ 1e9 (beyond, the depth buffer holds no distinction); fov in (0, 180).
+void validate_camera(const Scene& scene) {
+  const Camera& c = scene.camera;
+  auto fail = [&](const std::string& where, const std::string& what) { throw InputError(scene.name, "camera." + where, what); };
+  if (!is_finite(c.eye) || !is_finite(c.target) || !is_finite(c.up)) fail("eye", "expected finite eye, target and up");
+  const Vec3 forward = c.target - c.eye;
+  const float distance = glm::length(forward);
+  const float scale = std::max({glm::length(c.eye), glm::length(c.target), 1e-30f});
+  if (!(distance > 1e-6f * scale) || !std::isfinite(distance))
+    fail("target", fmt::format("the target is where the eye is (distance {:g}), expected them apart", distance));
+  const float up_length = glm::length(c.up);
+  if (!(up_length > 1e-20f) || !std::isfinite(up_length)) fail("up", fmt::format("the up vector has length {:g}, expected a direction", up_length));
+  if (!(glm::length(glm::cross(forward / distance, c.up / up_length)) > 1e-6f))
+    fail("up", "the up vector is parallel to the view direction, expected one across it");
+  if (!(c.near >= 1e-20f) || !(c.far > c.near) || !std::isfinite(c.far) || c.far / c.near > 1e9f)
+    fail("near", fmt::format("near {:g} and far {:g}: expected 1e-20 <= near < far and far/near at most 1e9", c.near, c.far));
+  if (c.projection_type == Projection::perspective && !(c.fov_y > 0.0f && c.fov_y < 180.0f))
+    fail("fov_y", fmt::format("fov_y {:g}: expected between 0 and 180 degrees", c.fov_y));
+  if (c.projection_type == Projection::orthographic && !(c.height > 0.0f && std::isfinite(c.height)))
+    fail("height", fmt::format("height {:g}: expected a positive size", c.height));
+}
+
 void validate_scene(const Scene& scene) {
+  validate_object_indices(scene);  // first: every count below goes through them
   if (scene.triangle_count() == 0)
     throw InputError(scene.name, "objects",
                      "the scene has nothing to render: expected at least one object with triangles (a mesh or a primitive)");
+  // Squared distances (dot products of positions) must stay finite in float: |coordinate| ≤ 1e18.
+  const Bounds bounds = scene.bounds();
+  const Vec3 far_corner = glm::max(glm::abs(bounds.min), glm::abs(bounds.max));
+  const float extent = std::max({far_corner.x, far_corner.y, far_corner.z});
+  if (!(extent <= 1e18f))
+    throw InputError(scene.name, "objects",
+                     fmt::format("the objects reach {:g} from the origin, past what single precision can square (1e18): "
+                                 "expected smaller transforms or positions",
+                                 extent));
+  validate_camera(scene);
 }
 
 // render(scene, settings) is in renderer.cpp: a Renderer borrowing the scene for one frame.
