@@ -152,6 +152,14 @@ const char* kTexturedNote =
     "(shading/surface.hpp); under Gouraud and flat shading the lit colour is split into a part the diffuse texel "
     "multiplies and one it does not, which is not broken down yet: only the render's value is shown";
 
+// A textured pixel whose terms are not broken down (Gouraud, flat): the render's value, with the note.
+PixelExplanation textured_without_terms(PixelExplanation e, Vec3 colour) {
+  e.textured = true;
+  e.explained = colour;
+  e.notes.emplace_back(kTexturedNote);
+  return e;
+}
+
 // ---- raster ----------------------------------------------------------------------------------------
 
 // The world point a raster pixel sees: its perspective-correct barycentrics applied to the corners.
@@ -170,12 +178,7 @@ PixelExplanation explain_fragment(const Scene& scene, const RenderSettings& sett
   const bool back = !r.front_facing && settings.two_sided;
   describe_hit(scene, at, r.front_facing, back, e);
   e.lit_where = lit_where(settings);
-  if (!r.described) {
-    e.textured = true;
-    e.explained = r.colour;
-    e.notes.emplace_back(kTexturedNote);
-    return e;
-  }
+  if (!r.described) return textured_without_terms(std::move(e), r.colour);
   e.visibility = r.visibility;
   const std::span<const float> visibility(r.visibility);
   if (r.textured_side) {  // textured Phong: the terms with the maps applied (surface.hpp), scalar as the shader
@@ -257,12 +260,7 @@ PixelExplanation explain_hit(const Scene& scene, const RenderSettings& settings,
     explain_mapped(context, SurfacePoint{r.position, r.normal, r.front_facing}, *r.textured_side, r.visibility, e);
     return e;
   }
-  if (r.textured) {
-    e.textured = true;
-    e.explained = r.colour;
-    e.notes.emplace_back(kTexturedNote);
-    return e;
-  }
+  if (r.textured) return textured_without_terms(std::move(e), r.colour);
   e.visibility = r.visibility;
   const std::span<const float> visibility(r.visibility);
   const std::size_t t = r.triangle;
