@@ -84,7 +84,8 @@ class MaterialFiles : public tinyobj::MaterialReader {
 };
 
 // Triangulating an n-gon costs tinyobj O(n²) or worse: a face with more corners than the budget is
-// refused before parsing, with its line. One pass over the text counting the words of `f` lines.
+// refused before parsing, with its line; so is an index past 32 bits, which tinyobj would wrap round to a
+// valid vertex. One pass over the text reading the words of `f` lines.
 void check_face_sizes(const std::string& path, std::string_view text, std::uint64_t max_corners) {
   std::size_t line = 1;
   for (std::size_t i = 0; i < text.size();) {
@@ -95,8 +96,19 @@ void check_face_sizes(const std::string& path, std::string_view text, std::uint6
     if (k + 1 < end && text[k] == 'f' && (text[k + 1] == ' ' || text[k + 1] == '\t')) {
       std::uint64_t corners = 0;
       bool in_word = false;
-      for (std::size_t c = k + 1; c < end; ++c) {
-        const bool blank = text[c] == ' ' || text[c] == '\t' || text[c] == '\r';
+      std::uint64_t number = 0;  // the run of digits being read (an index of a corner)
+      for (std::size_t c = k + 1; c <= end; ++c) {
+        const char ch = c < end ? text[c] : ' ';
+        if (ch >= '0' && ch <= '9') {
+          number = std::min<std::uint64_t>(number * 10 + static_cast<std::uint64_t>(ch - '0'), std::uint64_t{1} << 40);
+        } else {
+          // tinyobj reads indices into an int and would wrap 4294967299 round to vertex 3.
+          if (number > 2147483647u)
+            throw InputError(path, "line " + std::to_string(line),
+                             "a face index does not fit 32 bits (expected an index of a vertex the file has)");
+          number = 0;
+        }
+        const bool blank = ch == ' ' || ch == '\t' || ch == '\r';
         if (!blank && !in_word) ++corners;
         in_word = !blank;
       }

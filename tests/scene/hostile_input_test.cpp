@@ -240,3 +240,18 @@ TEST(HostileImage, NonFiniteTexelsAreReadAsZeroWithAWarning) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(HostileObj, AnIndexPastThirtyTwoBitsIsAnErrorNotAWrappedVertex) {
+  const std::filesystem::path obj = test::output_dir() / "wrap.obj";
+  // 4294967299 = 2^32 + 3: read into 32 bits it would be vertex 3. A quad makes the file tinyobj's to read.
+  test::write_file(obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4294967299 3\n");
+  EXPECT_TRUE(test::throws_input_error([&] { load_model(obj.string()); }, "line 5", "does not fit 32 bits"));
+  test::write_file(obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n");
+  EXPECT_EQ(load_model(obj.string()).meshes.at(0).triangle_count(), 2u);
+}
+
+}  // namespace
+}  // namespace shadelab
