@@ -56,4 +56,20 @@ std::string printable(std::string_view text, std::size_t max_chars) {
   return out;
 }
 
+std::string printable_path(std::string_view path, std::size_t max_chars) {
+  std::string whole = printable(path, path.size() + 1);
+  // Count characters (UTF-8 lead bytes), to cut between them.
+  std::size_t chars = 0;
+  for (char c : whole) chars += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  if (chars <= max_chars) return whole;
+  const std::size_t keep_start = max_chars / 4, keep_end = max_chars - keep_start - 1;
+  auto byte_of = [&](std::size_t char_index) {  // the byte where character `char_index` starts
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < whole.size(); ++i)
+      if ((static_cast<unsigned char>(whole[i]) & 0xC0) != 0x80 && seen++ == char_index) return i;
+    return whole.size();
+  };
+  return whole.substr(0, byte_of(keep_start)) + "…" + whole.substr(byte_of(chars - keep_end));
+}
+
 }  // namespace shadelab

@@ -95,3 +95,20 @@ TEST(Printable, KeepsAnInputErrorToOneShortLineWhateverItQuotes) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+TEST(Printable, APathTooLongIsCutInTheMiddleSoItsFileNameStays) {
+  const std::string path = "/very/long/" + std::string(200, 'd') + "/models/wheel.png";
+  const std::string cut = printable_path(path, 40);
+  EXPECT_EQ(cut.rfind("/very/long", 0), 0u) << cut;
+  EXPECT_NE(cut.find("…"), std::string::npos) << cut;
+  EXPECT_EQ(cut.substr(cut.size() - 17), "/models/wheel.png") << cut;
+  EXPECT_EQ(printable_path("short/a.png", 40), "short/a.png");
+  const InputError e(path, "", "no such file");
+  EXPECT_NE(std::string(e.what()).find("wheel.png: no such file"), std::string::npos) << e.what();
+}
+
+}  // namespace
+}  // namespace shadelab

@@ -20,6 +20,9 @@ namespace shadelab {
 // `text` fit for one line of a message: control characters and invalid UTF-8 bytes escaped (\n, \t,
 // \x1b, ...), and cut after about `max_chars` characters with "…" where longer.
 std::string printable(std::string_view text, std::size_t max_chars = 120);
+// The same for a path, cut in the middle instead ("/home/…/models/wheel.png"): its end, the file's own
+// name, is the part a reader needs.
+std::string printable_path(std::string_view path, std::size_t max_chars = 120);
 
 // The most characters each part of an InputError keeps.
 inline constexpr std::size_t kMaxErrorFileChars = 100, kMaxErrorWhereChars = 60, kMaxErrorWhatChars = 200;
@@ -39,7 +42,7 @@ class InputError : public std::runtime_error {
  private:
   static std::string compose(const std::string& file, const std::string& where, const std::string& what) {
     std::string s;
-    if (!file.empty()) s += printable(file, kMaxErrorFileChars) + ": ";
+    if (!file.empty()) s += printable_path(file, kMaxErrorFileChars) + ": ";
     if (!where.empty()) s += printable(where, kMaxErrorWhereChars) + ": ";
     return s + printable(what, kMaxErrorWhatChars);
   }
