@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "shadelab/core/error.hpp"
-#include "shadelab/render/renderer.hpp"
+#include "shadelab/render/render.hpp"
 
 namespace shadelab {
 
@@ -24,6 +24,16 @@ std::vector<std::array<int, 2>> line_pixels(const ProfileLine& l) {
   return pixels;
 }
 
+TermKind term_kind(LightingTerm term) {
+  switch (term) {
+    case LightingTerm::ambient: return TermKind::ambient;
+    case LightingTerm::diffuse: return TermKind::diffuse;
+    case LightingTerm::specular: return TermKind::specular;
+    case LightingTerm::emission: return TermKind::emission;
+  }
+  return TermKind::diffuse;
+}
+
 const char* to_string(LightingTerm term) {
   switch (term) {
     case LightingTerm::ambient: return "ambient";
@@ -32,21 +42,6 @@ const char* to_string(LightingTerm term) {
     case LightingTerm::emission: return "emission";
   }
   return "?";
-}
-
-std::vector<Material> materials_keeping(const std::vector<Material>& materials, LightingTerm term) {
-  std::vector<Material> out = materials;
-  auto keep = [term](SurfaceMaterial& m) {
-    if (term != LightingTerm::ambient) m.ambient = Vec3(0.0f);
-    if (term != LightingTerm::diffuse) m.diffuse = Vec3(0.0f);
-    if (term != LightingTerm::specular) m.specular = Vec3(0.0f);
-    if (term != LightingTerm::emission) m.emission = Vec3(0.0f);
-  };
-  for (Material& m : out) {
-    keep(m.front);
-    keep(m.back);
-  }
-  return out;
 }
 
 namespace {
@@ -85,14 +80,15 @@ Profile profile_of(const Image& image, const std::vector<Image>& terms, const Pr
 
 Profile measure_profile(const Scene& scene, const RenderSettings& settings, const ProfileOptions& options) {
   check_inside(options.line, settings.width, settings.height);
-  Renderer renderer(scene);  // one preparation for the picture and its terms
-  const Image image = renderer.render(settings);
+  const Image image = render(scene, settings);
   std::vector<Image> terms;
-  if (options.terms)
-    for (LightingTerm term : kLightingTerms) {
-      renderer.set_materials(materials_keeping(scene.materials, term));
-      terms.push_back(renderer.render(settings));
-    }
+  if (options.terms && settings.backend == Backend::path)
+    throw InputError({}, "--terms", "needs --backend raster or ray: the path tracer's picture is not a sum of local terms");
+  if (options.terms) {  // the per-term images of tools/terms.hpp, in kLightingTerms' order
+    std::vector<TermRequest> which;
+    for (LightingTerm term : kLightingTerms) which.push_back(TermRequest{term_kind(term)});
+    for (TermImage& t : render_terms(scene, settings, which)) terms.push_back(std::move(t.image));
+  }
   return profile_of(image, terms, options);
 }
 

@@ -38,15 +38,6 @@ SurfaceMaterial keep_term(SurfaceMaterial side, TermKind term, float scale) {
   return side;
 }
 
-std::vector<Material> materials_keeping(const std::vector<Material>& materials, TermKind term, float scale) {
-  std::vector<Material> out = materials;
-  for (Material& m : out) {
-    m.front = keep_term(m.front, term, scale);
-    m.back = keep_term(m.back, term, scale);
-  }
-  return out;
-}
-
 std::vector<Light> only_light(std::vector<Light> lights, int keep) {
   for (std::size_t i = 0; i < lights.size(); ++i)
     if (static_cast<int>(i) != keep) lights[i].enabled = false;
@@ -185,6 +176,16 @@ GeometryBuffers ray_geometry(const Scene& scene, const RenderSettings& settings)
 }
 
 }  // namespace
+
+std::vector<Material> materials_keeping(const std::vector<Material>& materials, TermKind term, float scale) {
+  std::vector<Material> out = materials;
+  for (Material& m : out) {
+    m.front = keep_term(m.front, term, scale);
+    m.back = keep_term(m.back, term, scale);
+  }
+  return out;
+}
+
 
 // ---- names -------------------------------------------------------------------------------------------
 

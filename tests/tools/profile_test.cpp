@@ -91,7 +91,7 @@ TEST(Profile, KeepingOneTermZeroesTheOthersOnBothSides) {
   m.front.emission = Vec3(0.4f);
   m.front.shininess = 10.0f;
   m.back = m.front;
-  const std::vector<Material> kept = materials_keeping({m}, LightingTerm::specular);
+  const std::vector<Material> kept = materials_keeping({m}, term_kind(LightingTerm::specular));
   for (const SurfaceMaterial& side : {kept[0].front, kept[0].back}) {
     EXPECT_EQ(side.ambient, Vec3(0.0f));
     EXPECT_EQ(side.diffuse, Vec3(0.0f));

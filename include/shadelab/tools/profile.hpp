@@ -1,8 +1,7 @@
 // shadelab/tools/profile.hpp — the radiance along a line of the picture, per channel and per term.
 //
-// Owns: the pixels a line crosses, reading a render along them, the per-term renders (the scene
-// edited so that one term of the lighting equation survives), the first difference, and the
-// profile's CSV and plot. Must not touch: how a render is made (render/), how a plot is drawn (plot.hpp).
+// Owns: the pixels a line crosses, reading a render and its per-term images (tools/terms.hpp) along
+// them, the first difference, and the profile's CSV and plot. Must not touch: how a render is made (render/), how a plot is drawn (plot.hpp).
 #pragma once
 
 #include <array>
@@ -12,6 +11,7 @@
 #include "shadelab/image/encode.hpp"
 #include "shadelab/scene/scene.hpp"
 #include "shadelab/tools/plot.hpp"
+#include "shadelab/tools/terms.hpp"
 
 namespace shadelab {
 
@@ -31,10 +31,9 @@ enum class LightingTerm { ambient, diffuse, specular, emission };
 inline constexpr std::array<LightingTerm, 4> kLightingTerms{LightingTerm::ambient, LightingTerm::diffuse,
                                                             LightingTerm::specular, LightingTerm::emission};
 const char* to_string(LightingTerm term);
-// The scene's materials with every term but `term` set to zero (front and back sides): ambient keeps ρa,
-// diffuse ρd, specular ρs, emission Le. Rendering with them isolates that term; the four add up to the
-// full render except where a model clamps the sum (gl, none) or the path tracer's light paths mix them.
-std::vector<Material> materials_keeping(const std::vector<Material>& materials, LightingTerm term);
+// The per-term image (tools/terms.hpp) each one is read from: the four add up to the render (before the
+// clamp of gl and none).
+TermKind term_kind(LightingTerm term);
 
 struct ProfileOptions {
   ProfileLine line;

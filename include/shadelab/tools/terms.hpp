@@ -54,6 +54,10 @@ std::vector<TermRequest> all_terms(const Scene& scene);
 // light). Throws InputError naming --aov for an unknown name or a light the scene does not have.
 std::vector<TermRequest> parse_term_list(std::string_view text, const Scene& scene);
 
+// The scene's materials with every colour but the one `term` keeps set to zero, front and back (and the
+// kept one times `scale`): ambient keeps ρa, diffuse ρd, specular ρs, emission Le, a light all but Le.
+std::vector<Material> materials_keeping(const std::vector<Material>& materials, TermKind term, float scale = 1.0f);
+
 struct TermImage {
   std::string name;  // term_name()
   Image image;       // linear; normal as n·0.5 + 0.5, depth normalised to [0,1], uv as (u, v, 0)
