@@ -724,9 +724,7 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
   // First choice: an unnamed file in the target's folder (O_TMPFILE), given a name only once complete, so
   // that nothing is left behind even by SIGKILL. It is linked under a short temporary name and renamed
   // over the target (linkat cannot replace a name): a kill in that instant leaves the short name only.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  int fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666 & ~mask);
+  int fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);  // the umask applies, as to O_CREAT
   const fs::path temporary = folder / short_temporary_name();
   int slot = -1;
   if (fd >= 0) {

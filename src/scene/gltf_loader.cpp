@@ -329,6 +329,11 @@ class InstancingEstimate {
   }
 
   static std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+  static void add(Cost& a, const Cost& b) {
+    a.visits = saturating_add(a.visits, b.visits);
+    a.triangles = saturating_add(a.triangles, b.triangles);
+    a.vertices = saturating_add(a.vertices, b.vertices);
+  }
 
  private:
   enum class State { unseen, visiting, done };
@@ -340,11 +345,6 @@ class InstancingEstimate {
     if (accessor < 0 || static_cast<std::size_t>(accessor) >= m_.accessors.size()) return 0;
     return m_.accessors[static_cast<std::size_t>(accessor)].count;
   }
-  static void add(Cost& a, const Cost& b) {
-    a.visits = saturating_add(a.visits, b.visits);
-    a.triangles = saturating_add(a.triangles, b.triangles);
-    a.vertices = saturating_add(a.vertices, b.vertices);
-  }
   const tinygltf::Model& m_;
   std::vector<Entry> nodes_;
 };
@@ -352,14 +352,9 @@ class InstancingEstimate {
 void check_instancing(const tinygltf::Model& model, const std::vector<int>& roots, bool loose_meshes, const std::string& path) {
   InstancingEstimate estimate(model);
   InstancingEstimate::Cost total;
-  auto add = [&](const InstancingEstimate::Cost& c) {
-    total.visits = InstancingEstimate::saturating_add(total.visits, c.visits);
-    total.triangles = InstancingEstimate::saturating_add(total.triangles, c.triangles);
-    total.vertices = InstancingEstimate::saturating_add(total.vertices, c.vertices);
-  };
   if (loose_meshes)
-    for (std::size_t i = 0; i < model.meshes.size(); ++i) add(estimate.mesh_cost(static_cast<int>(i)));
-  for (int root : roots) add(estimate.of(root));
+    for (std::size_t i = 0; i < model.meshes.size(); ++i) InstancingEstimate::add(total, estimate.mesh_cost(static_cast<int>(i)));
+  for (int root : roots) InstancingEstimate::add(total, estimate.of(root));
   const InputLimits limits = input_limits();
   check_budget(path, "the node graph (node instances)", total.visits, limits.instances, "--max-instances");
   check_budget(path, "the meshes as instanced (triangles, at most)", total.triangles, limits.triangles, "--max-triangles");
