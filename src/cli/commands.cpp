@@ -34,7 +34,7 @@ namespace {
 
 template <class Enum>
 Enum parse_or_throw(const std::string& flag, const std::string& value, std::optional<Enum> (*parse)(std::string_view),
-                    const char* expected) {
+                    std::string_view expected) {
   if (auto e = parse(value)) return *e;
   throw InputError({}, flag, fmt::format("'{}' is not a valid value; expected one of {}", value, expected));
 }
@@ -86,7 +86,8 @@ void apply_overrides(const SettingsOverrides& o, RenderSettings& s) {
                    kMaxThreadsPerCore, resolve_threads(s.threads));
   }
   if (o.lighting)
-    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model, "lambert, phong, blinn-phong, gl, none, toon, gooch, baked");
+    s.lighting = parse_or_throw("--lighting", *o.lighting, parse_lighting_model,
+                                fmt::format("{}", fmt::join(lighting_model_names(), ", ")));
   if (o.shading) s.shading = parse_or_throw("--shading", *o.shading, parse_shading_model, "flat, gouraud, phong");
   if (o.backend) s.backend = parse_or_throw("--backend", *o.backend, parse_backend, "raster, ray, path, radiosity");
   if (o.cull) s.cull = parse_or_throw("--cull", *o.cull, parse_cull_mode, "none, back");

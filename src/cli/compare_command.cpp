@@ -20,7 +20,7 @@ namespace {
 
 template <class Enum>
 std::vector<Enum> parse_all(const char* flag, const std::vector<std::string>& names,
-                            std::optional<Enum> (*parse)(std::string_view), const char* expected) {
+                            std::optional<Enum> (*parse)(std::string_view), std::string_view expected) {
   std::vector<Enum> out;
   for (const std::string& n : names) {
     if (auto e = parse(n)) {
@@ -85,7 +85,7 @@ int compare_command(const CompareOptions& options) {
   for (const std::string& name : order) {
     if (name == "lighting" && !options.lighting.empty())
       axes.push_back(lighting_axis(parse_all("--lighting", options.lighting, parse_lighting_model,
-                                             "lambert, phong, blinn-phong, gl, none, toon, gooch, baked")));
+                                             fmt::format("{}", fmt::join(lighting_model_names(), ", ")))));
     if (name == "shading" && !options.shading.empty())
       axes.push_back(shading_axis(parse_all("--shading", options.shading, parse_shading_model, "flat, gouraud, phong")));
     if (name == "backend" && !options.backend.empty())

@@ -63,7 +63,7 @@ void add_settings_flags(CLI::App& app, SettingsOverrides& s, bool models = true)
   if (models) {
     optional_option(app, "--lighting", s.lighting,
                     "lighting model: lambert, phong, blinn-phong, gl, none (unlit), toon, gooch, baked (the vertex colours a bake stored)")
-        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch", "baked"}));
+        ->check(CLI::IsMember(shadelab::lighting_model_names()));
     optional_option(app, "--shading", s.shading, "shading model: flat, gouraud, phong")
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
     optional_option(app, "--backend", s.backend,
@@ -205,7 +205,7 @@ int main(int argc, char** argv) {
   sheet_cmd->add_option("scene", sheet.scene, "a scene file, model or built-in name (default: showcase)");
   sheet_cmd->add_option("-o,--out", sheet.output, "output image")->required();
   sheet_cmd->add_option("--rows", sheet.lighting, "lighting models, one row each")
-      ->check(CLI::IsMember({"lambert", "phong", "blinn-phong", "gl", "none", "toon", "gooch", "baked"}));
+      ->check(CLI::IsMember(shadelab::lighting_model_names()));
   sheet_cmd->add_option("--columns", sheet.shading, "shading models, one column each")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   sheet_cmd->add_option("--cell-width", sheet.cell_width, "width of one render")->check(CLI::Range(16, 4096));

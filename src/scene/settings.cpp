@@ -50,6 +50,12 @@ std::string_view to_string(CullMode c) { return name_of(kCull, c); }
 std::string_view to_string(OutputEncoding e) { return name_of(kOutput, e); }
 std::string_view to_string(PathBrdf b) { return name_of(kPathBrdf, b); }
 std::string_view to_string(Accelerator a) { return name_of(kAccelerator, a); }
+std::vector<std::string> lighting_model_names() {
+  std::vector<std::string> names;
+  for (const auto& [model, name] : kLighting) names.emplace_back(name);
+  return names;
+}
+
 std::optional<LightingModel> parse_lighting_model(std::string_view s) { return value_of(kLighting, s); }
 std::optional<ShadingModel> parse_shading_model(std::string_view s) { return value_of(kShading, s); }
 std::optional<Backend> parse_backend(std::string_view s) { return value_of(kBackend, s); }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "shadelab/core/math.hpp"
 #include "shadelab/image/encode.hpp"
@@ -117,6 +118,8 @@ std::string_view to_string(OutputEncoding e);
 std::string_view to_string(PathBrdf b);
 std::string_view to_string(Accelerator a);
 std::optional<LightingModel> parse_lighting_model(std::string_view s);
+// Every lighting model's name, in the enum's order (for choices and messages).
+std::vector<std::string> lighting_model_names();
 std::optional<ShadingModel> parse_shading_model(std::string_view s);
 std::optional<Backend> parse_backend(std::string_view s);
 std::optional<CullMode> parse_cull_mode(std::string_view s);
